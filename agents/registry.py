@@ -1,0 +1,70 @@
+"""Players picked by a definition string, so scripted, tree and remote players interchange.
+
+A team spec is either a named team ("scripted", "idle") or a comma-separated list of player
+specs, one per robot ("goalie,attacker,attacker"). Robot 0 is the goalie by convention.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from agents.api import Agent
+from agents.percepts import Command, Observation, PlayerInfo, Walk
+from agents.scripted import Attacker, Goalie
+
+
+class Idle:
+    """Stands still and looks ahead. Useful as a dummy opponent."""
+
+    role = "idle"
+
+    def reset(self, info: PlayerInfo) -> None:
+        pass
+
+    def act(self, obs: Observation) -> Command:
+        return Command(Walk())
+
+    def trace(self) -> None:
+        return None
+
+
+class PlayerSpecError(ValueError):
+    """A player or team definition string names no known player."""
+
+
+PLAYERS: dict[str, Callable[[], Agent]] = {
+    "attacker": Attacker,
+    "goalie": Goalie,
+    "idle": Idle,
+}
+
+TEAMS: dict[str, tuple[str, ...]] = {
+    "scripted": ("goalie", "attacker", "attacker"),
+    "idle": ("idle", "idle", "idle"),
+}
+
+
+def team_players(spec: str, size: int) -> tuple[str, ...]:
+    """Player specs for a team of `size` from a team spec string."""
+    if spec in TEAMS:
+        named = TEAMS[spec]
+        players = named[:size] + (named[-1],) * max(0, size - len(named))
+    else:
+        players = tuple(p.strip() for p in spec.split(","))
+        if len(players) != size:
+            raise PlayerSpecError(
+                f"team {spec!r}: expected {size} players (one per robot), got {len(players)}"
+            )
+    for p in players:
+        if p not in PLAYERS:
+            known = ", ".join(sorted(PLAYERS) + sorted(TEAMS))
+            raise PlayerSpecError(f"player {p!r} in team {spec!r}: unknown (known: {known})")
+    return players
+
+
+def make_player(spec: str) -> Agent:
+    """A fresh player from its spec string."""
+    try:
+        return PLAYERS[spec]()
+    except KeyError:
+        raise PlayerSpecError(f"player {spec!r}: unknown (known: {', '.join(sorted(PLAYERS))})") from None

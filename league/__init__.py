@@ -1,0 +1,1 @@
+"""League: match config, the match loop, the `legged` CLI."""

@@ -1,0 +1,5 @@
+import sys
+
+from league.cli import main
+
+sys.exit(main())

@@ -1,0 +1,191 @@
+"""The match loop: the one place that wires world, camera, players, referee and recorder.
+
+Per control period: the referee decides on the current world (and its placements are
+applied), the frame is recorded, every robot observes and acts, and physics advances one
+control period. One seed drives every random choice through separate generator streams.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from agents import Agent, Command, GameInfo, Observation, PlayerInfo, make_player, team_players
+from agents.macros import walk_for
+from league.config import MatchConfig
+from physics import Camera, World
+from referee import GameState, PlayMode, Referee, RefereeConfig, Snapshot, kickoff_poses
+from referee.events import KickOffAwarded
+from replays import Frame, ReplayWriter, state_digest
+
+PROGRAM_VERSION = "0.1.0"
+MATCH_SPEC_VERSION = 1  # bump when a change alters match results (docs/changelog.md)
+
+
+@dataclass(frozen=True, slots=True)
+class MatchResult:
+    seed: int
+    home_score: int
+    away_score: int
+    sim_seconds: float
+    wall_seconds: float
+    replay: str | None
+    events: dict[str, int] = field(default_factory=dict)
+    frames: int = 0
+
+    @property
+    def realtime_factor(self) -> float:
+        return self.sim_seconds / self.wall_seconds if self.wall_seconds > 0 else float("inf")
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "seed": self.seed,
+            "score": {"home": self.home_score, "away": self.away_score},
+            "sim_seconds": self.sim_seconds,
+            "wall_seconds": self.wall_seconds,
+            "realtime_factor": self.realtime_factor,
+            "replay": self.replay,
+            "frames": self.frames,
+            "events": dict(sorted(self.events.items())),
+        }
+
+
+class Match:
+    """A match ready to run. `run()` plays it to full time."""
+
+    def __init__(self, config: MatchConfig, players: list[Agent] | None = None) -> None:
+        self.config = config
+        c = config
+        self.player_specs = [*team_players(c.home, c.team_size), *team_players(c.away, c.team_size)]
+        self.names = tuple(f"home_{i}" for i in range(c.team_size)) + tuple(
+            f"away_{i}" for i in range(c.team_size)
+        )
+        self.teams = ["home"] * c.team_size + ["away"] * c.team_size
+        colours = tuple(c.home_colour if t == "home" else c.away_colour for t in self.teams)
+        root = np.random.default_rng(c.seed)
+        world_rng, self._camera_rng, player_rng = root.spawn(3)
+        self.world = World(c.field, c.robot, c.ball, self.names, world_rng, c.dt_s)
+        self.camera = Camera(c.camera, c.field, c.robot, c.ball, colours)
+        self.players = players or [make_player(s) for s in self.player_specs]
+        seeds = player_rng.integers(0, 2**31, size=len(self.players))
+        for i, p in enumerate(self.players):
+            info = PlayerInfo(self.teams[i], i % c.team_size, colours[i], self.player_specs[i])
+            p.reset(PlayerInfo(info.team, info.number, info.colour, info.role, int(seeds[i])))
+        self.referee = Referee(RefereeConfig(c.half_s, c.halves, c.set_s, c.first_kickoff))
+        self.state: GameState = self.referee.initial_state()
+        self.counts: Counter[str] = Counter()
+        self.applied: list[str] = []  # names of applied referee actions, in order
+
+    def header(self) -> dict[str, Any]:
+        return {
+            "program": "legged-league",
+            "program_version": PROGRAM_VERSION,
+            "match_spec_version": MATCH_SPEC_VERSION,
+            "config": self.config.to_dict(),
+            "seed": self.config.seed,
+            "robot_names": list(self.names),
+            "players": [
+                {"name": n, "team": t, "spec": s}
+                for n, t, s in zip(self.names, self.teams, self.player_specs, strict=True)
+            ],
+            "period_s": self.config.period_s,
+        }
+
+    def run(self, out: str | Path | None = None) -> MatchResult:
+        start = time.perf_counter()  # wall clock only for the report, never in the replay
+        writer = ReplayWriter(out, self.header()) if out is not None else None
+        try:
+            frames = self._loop(writer)
+            path = str(writer.close(self._summary())) if writer else None
+        except BaseException:
+            if writer:
+                writer.abort()
+            raise
+        wall = time.perf_counter() - start
+        s = self.state
+        return MatchResult(
+            self.config.seed, s.home_score, s.away_score, s.time_s, wall, path, dict(self.counts), frames
+        )
+
+    def _summary(self) -> dict[str, Any]:
+        s = self.state
+        return {"score": {"home": s.home_score, "away": s.away_score}, "events": dict(self.counts)}
+
+    def _loop(self, writer: ReplayWriter | None) -> int:
+        c, world = self.config, self.world
+        period = c.period_s
+        frames = 0
+        dt = 0.0
+        while True:
+            self._referee_step(dt, writer)
+            dt = period
+            st = world.state()
+            if writer:
+                writer.frame(self._frame(st))
+            frames += 1
+            if self.state.mode is PlayMode.FINISHED:
+                return frames
+            self._act(st)
+            world.advance(c.control_period_ticks)
+
+    def _referee_step(self, dt: float, writer: ReplayWriter | None) -> None:
+        b = self.world.ball_body.position
+        snap = Snapshot(self.config.field, b.x, b.y, self.config.ball.radius_m)
+        self.state, events, actions = self.referee.step(self.state, snap, dt)
+        self.applied.extend(a.name for a in actions)
+        if any(isinstance(e, KickOffAwarded) for e in events):
+            self._place_for_kickoff()  # the referee decided; the loop does the placing
+        for e in events:
+            self.counts[e.kind] += 1
+            if writer:
+                writer.event(e.to_dict())
+
+    def _place_for_kickoff(self) -> None:
+        c, s = self.config, self.state
+        for team in ("home", "away"):
+            poses = kickoff_poses(c.field, c.team_size, s.attack_side(team), s.kicking_team == team)
+            offset = 0 if team == "home" else c.team_size
+            for k, (x, y, a) in enumerate(poses):
+                self.world.place_robot(offset + k, x, y, a)
+        self.world.place_ball(0.0, 0.0)
+
+    def _frame(self, st: Any) -> Frame:
+        s = self.state
+        return Frame(
+            st.tick, s.mode.value, s.half, s.home_score, s.away_score, s.clock_s, s.time_s,
+            st.ball, st.robots, st.necks, state_digest(st.ball, st.robots, st.necks),
+        )  # fmt: skip
+
+    def _game_info(self, team: str) -> GameInfo:
+        s, f = self.state, self.config.field
+        side = s.attack_side(team)
+        opp = "away" if team == "home" else "home"
+        return GameInfo(
+            s.mode.value, s.half, s.score(team), s.score(opp), s.kicking_team == team,
+            f.goal_colour(side), f.goal_colour(-side), False, max(0.0, self.config.half_s - s.clock_s),
+        )  # fmt: skip
+
+    def _act(self, st: Any) -> None:
+        world = self.world
+        detections = self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng)
+        infos = {t: self._game_info(t) for t in ("home", "away")}
+        odo = world.odometry.tolist()
+        for i, player in enumerate(self.players):
+            obs = Observation(
+                self.state.time_s, detections[i], float(world.neck[i, 0]), float(world.neck[i, 1]),
+                tuple(odo[i]), infos[self.teams[i]], self.config.period_s,
+            )  # fmt: skip
+            cmd: Command = player.act(obs)
+            w = walk_for(cmd.walk, obs)
+            world.set_walk(i, w.forward_mps, w.left_mps, w.turn_radps)
+            world.set_neck(i, cmd.pan_rad, cmd.tilt_rad)
+
+
+def run_match(config: MatchConfig, out: str | Path | None = None) -> MatchResult:
+    """Play one match to full time; write a replay to `out` when given."""
+    return Match(config).run(out)

@@ -1,0 +1,232 @@
+"""The pymunk world: field walls, goal boxes, poles, the ball and the robots' bodies.
+
+One `pymunk.Space` with a fixed step. Robots are dynamic bodies dragged by a kinematic
+control body through force-limited joints (pymunk's top-down "tank" pattern), so a gait
+can never exceed its force on the carpet and contacts push back for real. The ball's
+rolling resistance is a force-limited joint to the static body. Nothing here reads the
+clock or global random state: noise comes from the generator passed in.
+
+Collision categories (pymunk ShapeFilter bits):
+
+    bit  name   what
+    0    WALL   the field walls (white, slanted; they return the ball)
+    1    GOAL   goal side and back walls
+    2    POLE   landmark poles
+    3    BALL   the ball
+    4    ROBOT  robot bodies (each robot has its own group, so a ray from its nose skips it)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import pymunk
+
+from physics.field import FieldSpec
+from physics.robot import BallSpec, RobotSpec
+
+CAT_WALL = 1 << 0
+CAT_GOAL = 1 << 1
+CAT_POLE = 1 << 2
+CAT_BALL = 1 << 3
+CAT_ROBOT = 1 << 4
+GRAVITY_MPS2 = 9.81
+
+
+@dataclass(frozen=True, slots=True)
+class WorldState:
+    """Ground truth at one instant. Arrays are copies; rows follow `World.robot_names`.
+
+    ball: (4,) x_m, y_m, vx_mps, vy_mps. robots: (N, 6) x_m, y_m, angle_rad, vx_mps,
+    vy_mps, w_radps. necks: (N, 2) pan_rad, tilt_rad. tick: physics steps since start.
+    """
+
+    tick: int
+    ball: np.ndarray
+    robots: np.ndarray
+    necks: np.ndarray
+
+
+class World:
+    """The physical match: owns the space, steps it, moves necks and integrates odometry."""
+
+    def __init__(
+        self,
+        field: FieldSpec,
+        robot: RobotSpec,
+        ball: BallSpec,
+        robot_names: tuple[str, ...],
+        rng: np.random.Generator,
+        dt_s: float = 0.01,
+    ) -> None:
+        if not dt_s > 0:
+            raise ValueError(f"dt_s: expected > 0, got {dt_s!r}")
+        self.field, self.robot_spec, self.ball_spec = field, robot, ball
+        self.robot_names = robot_names
+        self.dt_s = dt_s
+        self.tick = 0
+        self._rng = rng
+        self.space = pymunk.Space()
+        self.space.damping = 1.0 - ball.damping_per_s
+        self._add_walls()
+        self._add_poles()
+        self.ball_body = self._add_ball()
+        self.robot_bodies: list[pymunk.Body] = []
+        self._controls: list[pymunk.Body] = []
+        self.robot_shapes: list[pymunk.Poly] = []
+        for i in range(len(robot_names)):
+            self._add_robot(i)
+        n = len(robot_names)
+        self.walk_cmd = np.zeros((n, 3))  # forward_mps, left_mps, turn_radps (body frame)
+        self.neck = np.zeros((n, 2))  # pan_rad, tilt_rad
+        self.neck_target = np.zeros((n, 2))
+        self.odometry = np.zeros((n, 3))  # x_m, y_m, angle_rad in each robot's own frame
+
+    # -- construction -------------------------------------------------------------
+    def _static_segment(self, a: tuple[float, float], b: tuple[float, float], cat: int) -> None:
+        seg = pymunk.Segment(self.space.static_body, a, b, self.field.wall_thickness_m / 2)
+        seg.elasticity, seg.friction = 0.7, 0.3
+        seg.filter = pymunk.ShapeFilter(categories=cat)
+        self.space.add(seg)
+
+    def _add_walls(self) -> None:
+        f = self.field
+        hl, hw, gw, gd = f.half_length_m, f.half_width_m, f.goal_width_m / 2, f.goal_depth_m
+        self._static_segment((-hl, hw), (hl, hw), CAT_WALL)
+        self._static_segment((-hl, -hw), (hl, -hw), CAT_WALL)
+        for sx in (-1.0, 1.0):
+            x = sx * hl
+            self._static_segment((x, hw), (x, gw), CAT_WALL)
+            self._static_segment((x, -hw), (x, -gw), CAT_WALL)
+            back = sx * (hl + gd)
+            self._static_segment((x, gw), (back, gw), CAT_GOAL)
+            self._static_segment((x, -gw), (back, -gw), CAT_GOAL)
+            self._static_segment((back, gw), (back, -gw), CAT_GOAL)
+
+    def _add_poles(self) -> None:
+        for lm in self.field.landmarks():
+            if lm.kind == "pole":
+                c = pymunk.Circle(self.space.static_body, lm.radius_m, (lm.x_m, lm.y_m))
+                c.elasticity, c.friction = 0.5, 0.5
+                c.filter = pymunk.ShapeFilter(categories=CAT_POLE)
+                self.space.add(c)
+
+    def _add_ball(self) -> pymunk.Body:
+        b = self.ball_spec
+        body = pymunk.Body(b.mass_kg, pymunk.moment_for_circle(b.mass_kg, 0, b.radius_m))
+        shape = pymunk.Circle(body, b.radius_m)
+        shape.elasticity, shape.friction = b.elasticity, b.friction
+        shape.filter = pymunk.ShapeFilter(categories=CAT_BALL)
+        rolling = pymunk.PivotJoint(self.space.static_body, body, (0, 0), (0, 0))
+        rolling.max_bias = 0
+        rolling.max_force = b.rolling_resistance * b.mass_kg * GRAVITY_MPS2
+        spin = pymunk.GearJoint(self.space.static_body, body, 0, 1)
+        spin.max_bias = 0
+        spin.max_force = rolling.max_force * b.radius_m
+        self.space.add(body, shape, rolling, spin)
+        return body
+
+    def _add_robot(self, i: int) -> None:
+        r = self.robot_spec
+        body = pymunk.Body(r.mass_kg, r.moment)
+        body.position = (0.0, 0.0)
+        shape = pymunk.Poly.create_box(body, (r.length_m, r.width_m))
+        shape.elasticity, shape.friction = r.elasticity, r.friction
+        shape.filter = pymunk.ShapeFilter(group=i + 1, categories=CAT_ROBOT)
+        control = pymunk.Body(body_type=pymunk.Body.KINEMATIC)
+        drive = pymunk.PivotJoint(control, body, (0, 0), (0, 0))
+        drive.max_bias = 0
+        drive.max_force = r.mass_kg * r.max_accel_mps2
+        turn = pymunk.GearJoint(control, body, 0.0, 1.0)
+        turn.max_bias = 0
+        turn.max_force = r.moment * r.max_turn_accel_radps2
+        self.space.add(body, shape, control, drive, turn)
+        self.robot_bodies.append(body)
+        self._controls.append(control)
+        self.robot_shapes.append(shape)
+
+    # -- commands -------------------------------------------------------------------
+    def place_robot(self, i: int, x_m: float, y_m: float, angle_rad: float) -> None:
+        """Put robot i at a pose, at rest (what an assistant referee does by hand)."""
+        body = self.robot_bodies[i]
+        body.position, body.angle = (x_m, y_m), angle_rad
+        body.velocity, body.angular_velocity = (0.0, 0.0), 0.0
+        self._controls[i].velocity, self._controls[i].angular_velocity = (0.0, 0.0), 0.0
+        self.space.reindex_shapes_for_body(body)
+
+    def place_ball(self, x_m: float, y_m: float) -> None:
+        body = self.ball_body
+        body.position, body.velocity, body.angular_velocity = (x_m, y_m), (0.0, 0.0), 0.0
+        self.space.reindex_shapes_for_body(body)
+
+    def set_walk(self, i: int, forward_mps: float, left_mps: float, turn_radps: float) -> None:
+        """Request a body-frame walk; values beyond the robot's top speeds are clipped."""
+        r = self.robot_spec
+        self.walk_cmd[i] = (
+            min(max(forward_mps, -r.max_backward_mps), r.max_forward_mps),
+            min(max(left_mps, -r.max_sideways_mps), r.max_sideways_mps),
+            min(max(turn_radps, -r.max_turn_radps), r.max_turn_radps),
+        )
+
+    def set_neck(self, i: int, pan_rad: float, tilt_rad: float) -> None:
+        """Set the neck's target; it moves there at the neck's top speed, within its limits."""
+        r = self.robot_spec
+        self.neck_target[i] = (
+            min(max(pan_rad, r.pan_min_rad), r.pan_max_rad),
+            min(max(tilt_rad, r.tilt_min_rad), r.tilt_max_rad),
+        )
+
+    # -- time -----------------------------------------------------------------------
+    def advance(self, ticks: int) -> None:
+        """Run `ticks` physics steps with the current walk and neck commands."""
+        period_s = ticks * self.dt_s
+        n = len(self.robot_bodies)
+        r = self.robot_spec
+        noise = self._rng.standard_normal((n, 6))
+        cmd = self.walk_cmd
+        actual = cmd * (1.0 + r.gait_noise_scale * noise[:, :3])
+        moving = np.abs(cmd) > 0
+        actual[:, :2] += moving[:, :2] * r.gait_noise_mps * noise[:, 3:5]
+        actual[:, 2] += moving[:, 2] * r.gait_noise_radps * noise[:, 5]
+        for i, (body, control) in enumerate(zip(self.robot_bodies, self._controls, strict=True)):
+            fwd, left, turn = actual[i]
+            mid = body.angle + 0.5 * turn * period_s
+            c, s = math.cos(mid), math.sin(mid)
+            control.velocity = (fwd * c - left * s, fwd * s + left * c)
+            control.angular_velocity = turn
+        self._integrate_odometry(period_s)
+        self._move_necks(period_s)
+        step, dt = self.space.step, self.dt_s
+        for _ in range(ticks):
+            step(dt)
+        self.tick += ticks
+
+    def _integrate_odometry(self, period_s: float) -> None:
+        noise = self._rng.standard_normal((len(self.robot_bodies), 3))
+        inc = self.walk_cmd * period_s * (1.0 + self.robot_spec.odometry_noise_scale * noise)
+        mid = self.odometry[:, 2] + 0.5 * inc[:, 2]
+        c, s = np.cos(mid), np.sin(mid)
+        self.odometry[:, 0] += inc[:, 0] * c - inc[:, 1] * s
+        self.odometry[:, 1] += inc[:, 0] * s + inc[:, 1] * c
+        self.odometry[:, 2] = (
+            np.remainder(self.odometry[:, 2] + inc[:, 2] + np.pi, 2 * np.pi) - np.pi
+        )
+
+    def _move_necks(self, period_s: float) -> None:
+        step = self.robot_spec.neck_speed_radps * period_s
+        self.neck += np.clip(self.neck_target - self.neck, -step, step)
+
+    # -- reading --------------------------------------------------------------------
+    def state(self) -> WorldState:
+        """A copy of the ground truth now."""
+        b = self.ball_body
+        ball = np.array((*b.position, *b.velocity))
+        robots = np.array(
+            [
+                (*rb.position, rb.angle, *rb.velocity, rb.angular_velocity)
+                for rb in self.robot_bodies
+            ]
+        ).reshape(len(self.robot_bodies), 6)
+        return WorldState(self.tick, ball, robots, self.neck.copy())

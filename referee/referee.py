@@ -1,0 +1,46 @@
+"""The referee: combines the rules into one pure step on game time.
+
+`step(state, snapshot, dt)` returns the new state, the events and the applied actions.
+Rules only propose actions; they are applied in order of their explicit priority, each
+checked for legality against the state so far, so the order the rules run in never matters.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+from referee.actions import Action
+from referee.events import Event
+from referee.rules import clock, goal
+from referee.snapshot import Snapshot
+from referee.state import GameState, PlayMode, RefereeConfig
+
+
+class Referee:
+    def __init__(self, config: RefereeConfig | None = None) -> None:
+        self.config = config or RefereeConfig()
+
+    def initial_state(self) -> GameState:
+        return GameState(kicking_team=self.config.first_kickoff)
+
+    def step(
+        self, state: GameState, snap: Snapshot, dt_s: float
+    ) -> tuple[GameState, list[Event], list[Action]]:
+        """Advance game time by dt_s, then apply what the rules propose."""
+        running = state.mode is PlayMode.PLAYING
+        state = dataclasses.replace(
+            state,
+            time_s=state.time_s + dt_s,
+            mode_s=state.mode_s + dt_s,
+            clock_s=state.clock_s + (dt_s if running else 0.0),
+        )
+        proposed = [*goal.propose(state, snap), *clock.propose(state, snap, self.config)]
+        proposed.sort(key=lambda a: (a.priority, a.name))
+        events: list[Event] = []
+        applied: list[Action] = []
+        for action in proposed:
+            if action.is_legal(state, self.config):
+                state, new_events = action.execute(state, self.config)
+                events.extend(new_events)
+                applied.append(action)
+        return state, events, applied
