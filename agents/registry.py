@@ -67,4 +67,6 @@ def make_player(spec: str) -> Agent:
     try:
         return PLAYERS[spec]()
     except KeyError:
-        raise PlayerSpecError(f"player {spec!r}: unknown (known: {', '.join(sorted(PLAYERS))})") from None
+        raise PlayerSpecError(
+            f"player {spec!r}: unknown (known: {', '.join(sorted(PLAYERS))})"
+        ) from None

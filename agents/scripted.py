@@ -13,6 +13,8 @@ from typing import Any
 from agents.percepts import Command, Observation, PlayerInfo, Walk
 
 SWEEP_PERIOD_S = 3.0
+SEARCH_CYCLE_S = 6.0  # while the ball is lost: turn on the spot, then back off a little
+BACK_OFF_S = 1.0
 
 
 @dataclass
@@ -64,11 +66,15 @@ class Memory:
         return s if s is not None and now_s - s.time_s <= max_age_s else None
 
 
-def look_at(target: Sighting | None, obs: Observation, camera_height_m: float = 0.2) -> tuple[float, float]:
+def look_at(
+    target: Sighting | None, obs: Observation, camera_height_m: float = 0.2
+) -> tuple[float, float]:
     """Neck angles toward a sighting, or a left-right sweep when there is none."""
-    if target is None:
+    if target is None:  # sweep left-right, alternating a far and a near tilt
         phase = (obs.time_s % SWEEP_PERIOD_S) / SWEEP_PERIOD_S
-        return math.radians(80.0) * math.sin(2 * math.pi * phase), math.radians(-15.0)
+        near = int(obs.time_s // SWEEP_PERIOD_S) % 2 == 1
+        tilt = math.radians(-50.0 if near else -12.0)
+        return math.radians(80.0) * math.sin(2 * math.pi * phase), tilt
     tilt = -math.atan2(camera_height_m, max(target.distance_m, 0.05))
     return target.bearing_rad, max(tilt, -math.pi / 2)
 
@@ -98,6 +104,11 @@ class Attacker:
         if obs.game.play_mode != "playing" or obs.game.penalised:
             return Command(Walk(), pan, tilt)
         if ball is None:
+            lost_s = (
+                obs.time_s - self.memory.seen["ball"].time_s if "ball" in self.memory.seen else 0
+            )
+            if lost_s % SEARCH_CYCLE_S > SEARCH_CYCLE_S - BACK_OFF_S:
+                return Command(Walk(-0.08, 0.0, 0.0), pan, tilt)  # out of a scrum
             return Command(Walk(0.0, 0.0, 0.6), pan, tilt)
         return Command(self._approach(ball, goal), pan, tilt)
 

@@ -109,7 +109,14 @@ class Match:
         wall = time.perf_counter() - start
         s = self.state
         return MatchResult(
-            self.config.seed, s.home_score, s.away_score, s.time_s, wall, path, dict(self.counts), frames
+            self.config.seed,
+            s.home_score,
+            s.away_score,
+            s.time_s,
+            wall,
+            path,
+            dict(self.counts),
+            frames,
         )
 
     def _summary(self) -> dict[str, Any]:
@@ -165,9 +172,10 @@ class Match:
         s, f = self.state, self.config.field
         side = s.attack_side(team)
         opp = "away" if team == "home" else "home"
+        remaining = max(0.0, self.config.half_s - s.clock_s)
         return GameInfo(
             s.mode.value, s.half, s.score(team), s.score(opp), s.kicking_team == team,
-            f.goal_colour(side), f.goal_colour(-side), False, max(0.0, self.config.half_s - s.clock_s),
+            f.goal_colour(side), f.goal_colour(-side), False, remaining,
         )  # fmt: skip
 
     def _act(self, st: Any) -> None:

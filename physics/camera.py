@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 import pymunk
@@ -62,8 +62,7 @@ class CameraSpec:
         return build_frozen(cls, data, where)
 
 
-@dataclass(frozen=True, slots=True)
-class Detection:
+class Detection(NamedTuple):
     """One object as the camera reports it (noisy). Angles in rad, positive to the left/up."""
 
     name: str  # "ball", "goal_yellow", "pole_pink_green", "robot_red", ...
@@ -78,9 +77,9 @@ class Detection:
 KIND_BALL, KIND_POLE, KIND_GOAL, KIND_ROBOT = 0, 1, 2, 3
 
 
-def wrap(angle: np.ndarray | float) -> Any:
+def wrap(angle: Any) -> Any:
     """Angles to [-pi, pi)."""
-    return np.remainder(np.asarray(angle) + np.pi, 2 * np.pi) - np.pi
+    return np.remainder(angle + np.pi, 2 * np.pi) - np.pi
 
 
 @dataclass(frozen=True, slots=True)
@@ -89,13 +88,14 @@ class RayFan:
 
     camera: np.ndarray  # (P,) camera (robot) index
     obj: np.ndarray  # (P,) object index into the scene
-    origin: np.ndarray  # (P, 2) camera position
+    origin: np.ndarray  # (P,) camera position, complex x + iy
     angles: np.ndarray  # (P, K) world angle of each ray
     length: np.ndarray  # (P, K) distance along the ray to the object
     in_fov: np.ndarray  # (P, K) inside the horizontal field of view
     cam_rel: np.ndarray  # (P, K) angle relative to the camera axis
     dist: np.ndarray  # (P,) distance camera -> object centre
     centre: np.ndarray  # (P,) world bearing of the object's centre
+    half: np.ndarray  # (P,) half the object's angular extent
     e_lo: np.ndarray  # (P,) elevation of the object's bottom, relative to the camera axis
     e_hi: np.ndarray  # (P,) elevation of its top
     vertical: np.ndarray  # (P,) share of its height inside the vertical field of view
@@ -126,12 +126,10 @@ class Camera:
             + [KIND_BALL]
             + [KIND_ROBOT] * n
         )
-        self._static_xy = np.array([(lm.x_m, lm.y_m) for lm in static], dtype=float)
         self.radius = np.array(
             [lm.radius_m for lm in static] + [ball.radius_m] + [robot.width_m / 2] * n
         )
         self.z_top = np.array([lm.height_m for lm in static] + [2 * ball.radius_m] + [0.25] * n)
-        self.z_bottom = np.zeros(len(self.names))
         self.robot_index = np.array([-1] * (len(static) + 1) + list(range(n)))
         self.max_range = np.array(
             [
@@ -144,86 +142,98 @@ class Camera:
                 for k in self.kind
             ]
         )
-        self._goal = self.kind == KIND_GOAL
         k = spec.rays_per_object
         self._fan = (np.arange(k) + 0.5) / k * 2.0 - 1.0  # centres of k sub-intervals of -1..1
+        self._static_c = np.array([complex(lm.x_m, lm.y_m) for lm in static])
+        goals = [lm for lm in static if lm.kind == "goal"]
+        self._n_goals = len(goals)
+        if any(lm.kind == "goal" for lm in static[self._n_goals :]):
+            raise ValueError("FieldSpec.landmarks() must list the goals first")
+        self._post_a = np.array([complex(lm.x_m, lm.y_m + lm.radius_m) for lm in goals])
+        self._post_b = np.array([complex(lm.x_m, lm.y_m - lm.radius_m) for lm in goals])
+        self._z_top_rel = self.z_top - spec.height_m
+        self._goal_x = np.full(len(self.names), np.nan)
+        self._goal_x[: self._n_goals] = self._static_c.real[: self._n_goals]
+        self._zero_rays = np.zeros(spec.rays_per_object)
+        self._box_ids = np.arange(n)
+        own = np.flatnonzero(self.robot_index >= 0)
+        self._own_rows, self._own_cols = self.robot_index[own], own
+        self._half_h, self._half_v = spec.fov_h_rad / 2, spec.fov_v_rad / 2
         self._tan_h = math.tan(spec.fov_h_rad / 2)
+        self._miss_z = _normal_quantile(1.0 - spec.miss_probability)
+        self._min_frac = max(spec.min_visible_fraction, 1e-9)
+        w2, h2 = spec.width_px / 2, spec.height_px / 2
+        self._centre_px = (w2, h2)
+        self._px_scale = (w2 / self._tan_h, h2 / math.tan(spec.fov_v_rad / 2))
         self._tan_v = math.tan(spec.fov_v_rad / 2)
 
-    def object_xy(self, ball_xy: np.ndarray, robots: np.ndarray) -> np.ndarray:
-        """(M, 2) centres of all objects: landmarks, ball, robots."""
-        return np.concatenate((self._static_xy, ball_xy[None, :2], robots[:, :2]))
-
     def fan(self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray) -> RayFan:
-        """Rays for every (camera, object) pair that could be in view and in range."""
-        spec, xy = self.spec, self.object_xy(ball_xy, robots)
+        """Rays for every (camera, object) pair that could be in view and in range.
+
+        Points are complex numbers (x + iy) to keep the number of numpy calls small.
+        """
         heading = robots[:, 2]
-        cam = robots[:, :2] + self.robot.nose_offset_m * np.stack(
-            (np.cos(heading), np.sin(heading)), axis=1
-        )
-        d = xy[None, :, :] - cam[:, None, :]
-        dist = np.hypot(d[..., 0], d[..., 1])
-        centre = np.arctan2(d[..., 1], d[..., 0])
-        half = np.arcsin(np.clip(self.radius[None, :] / np.maximum(dist, 1e-9), 0.0, 1.0))
-        if self._goal.any():  # a goal's extent is the angle between its two posts
-            gx, gy = xy[self._goal, 0][None, :], self.radius[self._goal][None, :]
-            a1 = np.arctan2(gy - cam[:, 1:2], gx - cam[:, 0:1])
-            a2 = np.arctan2(-gy - cam[:, 1:2], gx - cam[:, 0:1])
-            span = wrap(a1 - a2)
-            half[:, self._goal] = 0.5 * np.abs(span)
-            centre[:, self._goal] = wrap(a2 + 0.5 * span)
+        pos = robots[:, 0] + 1j * robots[:, 1]
+        cam = pos + self.robot.nose_offset_m * np.exp(1j * heading)
+        xy = np.concatenate((self._static_c, (complex(ball_xy[0], ball_xy[1]),), pos))
+        d = xy - cam[:, None]
+        dist = np.abs(d)
+        centre = np.angle(d)
+        half = np.arcsin(np.minimum(self.radius / np.maximum(dist, 1e-9), 1.0))
+        g = self._n_goals  # goals come first; a goal's extent is the angle between its posts
+        to_post_b = self._post_b - cam[:, None]
+        span = np.angle((self._post_a - cam[:, None]) / to_post_b)
+        half[:, :g] = 0.5 * np.abs(span)
+        centre[:, :g] = np.angle(to_post_b) + 0.5 * span
         axis = heading + necks[:, 0]
         rel = np.abs(wrap(centre - axis[:, None]))
-        tilt = necks[:, 1:2]
-        e_lo = np.arctan2(self.z_bottom[None, :] - spec.height_m, dist) - tilt
-        e_hi = np.arctan2(self.z_top[None, :] - spec.height_m, dist) - tilt
-        hv = spec.fov_v_rad / 2
-        vert = np.clip(np.minimum(e_hi, hv) - np.maximum(e_lo, -hv), 0.0, None)
-        vert = vert / np.maximum(e_hi - e_lo, 1e-9)
-        cand = (dist <= self.max_range[None, :]) & (rel <= spec.fov_h_rad / 2 + half) & (vert > 0)
-        own = np.flatnonzero(self.robot_index >= 0)
-        cand[self.robot_index[own], own] = False  # a camera does not see its own robot
+        cand = (dist <= self.max_range) & (rel <= self._half_h + half)
+        cand[self._own_rows, self._own_cols] = False  # a camera does not see its own robot
         ci, oj = np.nonzero(cand)
         angles = centre[ci, oj, None] + half[ci, oj, None] * self._fan
         cam_rel = wrap(angles - axis[ci, None])
-        length = np.repeat(
-            np.maximum(dist[ci, oj] - self.radius[oj], 1e-6)[:, None], len(self._fan), 1
-        )
-        goal_rows = self._goal[oj]
-        if goal_rows.any():  # rays to a goal end on its goal line
+        dist_p = dist[ci, oj]
+        length = (dist_p - self.radius[oj])[:, None] + self._zero_rays
+        if self._n_goals:  # rays to a goal end on its goal line
             with np.errstate(divide="ignore", invalid="ignore"):
-                t = (xy[oj[goal_rows], 0][:, None] - cam[ci[goal_rows], 0][:, None]) / np.cos(
-                    angles[goal_rows]
-                )
-            length[goal_rows] = np.where(np.isfinite(t) & (t > 0), t, length[goal_rows])
+                t = (self._goal_x[oj, None] - cam.real[ci, None]) / np.cos(angles)
+            length = np.where(t > 0, t, length)  # NaN (not a goal) compares False
+        tilt = necks[ci, 1]
+        e_lo = np.arctan2(-self.spec.height_m, dist_p) - tilt  # every object stands on the carpet
+        e_hi = np.arctan2(self._z_top_rel[oj], dist_p) - tilt
+        hv = self._half_v
+        vert = np.maximum(np.minimum(e_hi, hv) - np.maximum(e_lo, -hv), 0.0) / (e_hi - e_lo)
         return RayFan(
-            ci, oj, cam[ci], angles, length, np.abs(cam_rel) <= spec.fov_h_rad / 2, cam_rel,
-            dist[ci, oj], centre[ci, oj], e_lo[ci, oj], e_hi[ci, oj], vert[ci, oj],
+            ci, oj, cam[ci], angles, length, np.abs(cam_rel) <= self._half_h, cam_rel,
+            dist_p, centre[ci, oj], half[ci, oj], e_lo, e_hi, vert,
         )  # fmt: skip
 
     def occlusion_numpy(self, robots: np.ndarray, fan: RayFan) -> np.ndarray:
-        """(P, K) True where a ray is blocked by a robot body other than the camera's or the target's."""
-        c, s = np.cos(robots[:, 2]), np.sin(robots[:, 2])  # (B,)
-        ox = fan.origin[:, 0, None] - robots[None, :, 0]  # (P, B)
-        oy = fan.origin[:, 1, None] - robots[None, :, 1]
-        lox, loy = (c * ox + s * oy)[:, None, :], (-s * ox + c * oy)[:, None, :]  # (P, 1, B)
-        dx, dy = np.cos(fan.angles)[..., None], np.sin(fan.angles)[..., None]  # (P, K, 1)
-        ldx, ldy = c * dx + s * dy, -s * dx + c * dy  # (P, K, B)
-        x_lo, x_hi = _slab(lox, ldx, self.robot.length_m / 2)
-        y_lo, y_hi = _slab(loy, ldy, self.robot.width_m / 2)
+        """(P, K) True where a ray is blocked by a robot other than the camera's or the target.
+
+        An exact ray-box slab test of every ray against every robot body, in each box's frame.
+        (Culling by bounding circles first was measured slower at 6 robots.)
+        """
+        rot = np.exp(-1j * robots[:, 2])  # (B,) into each box's frame
+        centres = robots[:, 0] + 1j * robots[:, 1]
+        local_o = ((fan.origin[:, None] - centres) * rot)[:, None, :]  # (P, 1, B)
+        local_d = np.exp(1j * fan.angles)[..., None] * rot  # (P, K, B)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            x_lo, x_hi = _slab(local_o.real, local_d.real, self.robot.length_m / 2)
+            y_lo, y_hi = _slab(local_o.imag, local_d.imag, self.robot.width_m / 2)
         lo, hi = np.maximum(x_lo, y_lo), np.minimum(x_hi, y_hi)
         hit = (lo <= hi) & (hi >= 0) & (lo <= fan.length[..., None])
-        b = np.arange(robots.shape[0])
-        skip = (b[None, :] == fan.camera[:, None]) | (
-            b[None, :] == self.robot_index[fan.obj][:, None]
-        )
-        return (hit & ~skip[:, None, :]).any(axis=2)
+        skip = (self._box_ids == fan.camera[:, None]) | (
+            self._box_ids == self.robot_index[fan.obj][:, None]
+        )  # never its own body, and a robot does not hide itself
+        hit &= ~skip[:, None, :]
+        return hit.any(axis=2)
 
     def occlusion_pymunk(self, space: pymunk.Space, fan: RayFan) -> np.ndarray:
         """The same as `occlusion_numpy`, with one pymunk segment query per ray (slow)."""
         blocked = np.zeros(fan.angles.shape, dtype=bool)
         for p in range(fan.angles.shape[0]):
-            start = (float(fan.origin[p, 0]), float(fan.origin[p, 1]))
+            start = (float(fan.origin[p].real), float(fan.origin[p].imag))
             query_filter = pymunk.ShapeFilter(group=int(fan.camera[p]) + 1, mask=CAT_ROBOT)
             target_group = int(self.robot_index[fan.obj[p]]) + 1
             for r in range(fan.angles.shape[1]):
@@ -235,7 +245,8 @@ class Camera:
 
     def visible_fraction(self, fan: RayFan, blocked: np.ndarray) -> np.ndarray:
         """(P,) share of rays in view and unblocked, times the share of height in view."""
-        return (fan.in_fov & ~blocked).mean(axis=1) * fan.vertical
+        k = fan.angles.shape[1]
+        return np.count_nonzero(fan.in_fov & ~blocked, axis=1) * (1.0 / k) * fan.vertical
 
     def detect(
         self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray, rng: np.random.Generator
@@ -255,54 +266,69 @@ class Camera:
         """Turn ray geometry into noisy detections (misses, noise, image boxes)."""
         spec = self.spec
         n, m = robots.shape[0], len(self.names)
-        noise = rng.standard_normal((n, m, 2))[fan.camera, fan.obj]  # fixed draw: deterministic
-        missed = (rng.random((n, m)) < spec.miss_probability)[fan.camera, fan.obj]
+        noise = rng.standard_normal((3, n, m))  # fixed-size draws keep the stream deterministic
+        flat = fan.camera * m + fan.obj
+        noise_b, noise_d = noise[0].ravel()[flat], noise[1].ravel()[flat]
+        missed = noise[2].ravel()[flat] > self._miss_z  # P(z > miss_z) = miss_probability
         frac = self.visible_fraction(fan, blocked)
-        keep = np.flatnonzero((frac >= max(spec.min_visible_fraction, 1e-9)) & ~missed)
-        seen = (fan.in_fov & ~blocked)[keep]
-        rel = fan.cam_rel[keep]
-        w, h, hv = spec.width_px, spec.height_px, spec.fov_v_rad / 2
-        left = np.floor(
-            w / 2 * (1 - np.tan(np.where(seen, rel, -np.inf).max(axis=1)) / self._tan_h)
-        )
-        right = np.ceil(w / 2 * (1 - np.tan(np.where(seen, rel, np.inf).min(axis=1)) / self._tan_h))
-        top = np.floor(h / 2 * (1 - np.tan(np.minimum(fan.e_hi[keep], hv)) / self._tan_v))
-        bottom = np.ceil(h / 2 * (1 - np.tan(np.maximum(fan.e_lo[keep], -hv)) / self._tan_v))
-        pans = necks[fan.camera[keep], 0]
-        cam_bearing = wrap(fan.centre[keep] - robots[fan.camera[keep], 2] - pans)
-        cam_bearing = cam_bearing + spec.bearing_noise_rad * noise[keep, 0]
-        distance = fan.dist[keep] * np.maximum(0.05, 1 + spec.distance_noise_frac * noise[keep, 1])
+        keep = np.flatnonzero((frac >= self._min_frac) & ~missed)
+        cams, objs = fan.camera[keep], fan.obj[keep]
+        seen, rel = (fan.in_fov & ~blocked)[keep], fan.cam_rel[keep]
+        e_lo, e_hi, hv = fan.e_lo[keep], fan.e_hi[keep], self._half_v
+        lo_rel = np.where(seen, rel, np.inf).min(axis=1)
+        hi_rel = np.where(seen, rel, -np.inf).max(axis=1)
+        (w2, h2), (sw, sh) = self._centre_px, self._px_scale
+        left = np.clip(np.floor(w2 - np.tan(hi_rel) * sw), 0, 2 * w2).astype(int).tolist()
+        right = np.clip(np.ceil(w2 - np.tan(lo_rel) * sw), 0, 2 * w2).astype(int).tolist()
+        top = np.clip(np.floor(h2 - np.tan(np.minimum(e_hi, hv)) * sh), 0, 2 * h2)
+        bottom = np.clip(np.ceil(h2 - np.tan(np.maximum(e_lo, -hv)) * sh), 0, 2 * h2)
+        pans = necks[cams, 0]
+        cam_bearing = wrap(fan.centre[keep] - robots[cams, 2] - pans)
+        cam_bearing += spec.bearing_noise_rad * noise_b[keep]
+        distance = fan.dist[keep] * np.maximum(0.05, 1 + spec.distance_noise_frac * noise_d[keep])
         rows = zip(
-            fan.camera[keep].tolist(),
-            fan.obj[keep].tolist(),
+            cams.tolist(),
+            objs.tolist(),
             wrap(cam_bearing + pans).tolist(),
             cam_bearing.tolist(),
             distance.tolist(),
-            (0.5 * (fan.e_lo[keep] + fan.e_hi[keep])).tolist(),
+            (0.5 * (e_lo + e_hi)).tolist(),
             frac[keep].tolist(),
-            np.clip(left, 0, w).astype(int).tolist(),
-            np.clip(top, 0, h).astype(int).tolist(),
-            np.clip(right, 0, w).astype(int).tolist(),
-            np.clip(bottom, 0, h).astype(int).tolist(),
+            left,
+            top.astype(int).tolist(),
+            right,
+            bottom.astype(int).tolist(),
             strict=True,
         )
         out: list[list[Detection]] = [[] for _ in range(n)]
+        names = self.names
         for cam, obj, bearing, cbear, dist, elev, vis, x0, y0, x1, y1 in rows:
             out[cam].append(
-                Detection(self.names[obj], bearing, cbear, dist, elev, vis, (x0, y0, x1, y1))
+                Detection(names[obj], bearing, cbear, dist, elev, vis, (x0, y0, x1, y1))
             )
         return [tuple(d) for d in out]
 
 
+def _normal_quantile(p: float) -> float:
+    """z with P(Z <= z) = p for a standard normal (p in (0, 1]); bisection on erf."""
+    if p >= 1.0:
+        return math.inf
+    lo, hi = -10.0, 10.0
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        if 0.5 * (1 + math.erf(mid / math.sqrt(2))) < p:
+            lo = mid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
 def _slab(origin: np.ndarray, direction: np.ndarray, half: float) -> tuple[np.ndarray, np.ndarray]:
-    """Entry and exit ray parameters of the slab |origin + t*direction| <= half."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv = 1.0 / direction
-        t1 = (-half - origin) * inv
-        t2 = (half - origin) * inv
-    lo, hi = np.minimum(t1, t2), np.maximum(t1, t2)
-    parallel = direction == 0
-    inside = np.abs(origin) <= half
-    lo = np.where(parallel, np.where(inside, -np.inf, np.inf), lo)
-    hi = np.where(parallel, np.where(inside, np.inf, -np.inf), hi)
-    return lo, hi
+    """Entry and exit ray parameters of the slab |origin + t*direction| <= half.
+
+    A ray parallel to the slab gets infinite parameters (inside) or NaN (never a hit).
+    """
+    inv = 1.0 / direction
+    t1 = (-half - origin) * inv
+    t2 = (half - origin) * inv
+    return np.minimum(t1, t2), np.maximum(t1, t2)

@@ -26,7 +26,7 @@ class RobotSpec:
     max_sideways_mps: float = 0.08
     max_turn_radps: float = 0.8
     max_accel_mps2: float = 0.6  # bounds the gait's force on the carpet: F = m * a
-    max_turn_accel_radps2: float = 4.0
+    max_turn_accel_radps2: float = 10.0
     gait_noise_scale: float = 0.10  # relative std of each velocity component, per period
     gait_noise_mps: float = 0.005  # absolute std added to linear components
     gait_noise_radps: float = 0.02  # absolute std added to the turn rate
@@ -37,7 +37,7 @@ class RobotSpec:
     tilt_max_rad: float = math.radians(10.0)
     neck_speed_radps: float = 2.0  # est.: top angular speed of pan and tilt
     elasticity: float = 0.2
-    friction: float = 0.6
+    friction: float = 0.3
 
     def __post_init__(self) -> None:
         for name in (

@@ -18,11 +18,11 @@ Collision categories (pymunk ShapeFilter bits):
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 import pymunk
+import pymunk.batch
 
 from physics.field import FieldSpec
 from physics.robot import BallSpec, RobotSpec
@@ -33,6 +33,9 @@ CAT_POLE = 1 << 2
 CAT_BALL = 1 << 3
 CAT_ROBOT = 1 << 4
 GRAVITY_MPS2 = 9.81
+_BF = pymunk.batch.BodyFields
+_READ_FIELDS = _BF.BODY_ID | _BF.ANGLE | _BF.POSITION | _BF.VELOCITY | _BF.ANGULAR_VELOCITY
+_SET_FIELDS = _BF.VELOCITY | _BF.ANGULAR_VELOCITY
 
 
 @dataclass(frozen=True, slots=True)
@@ -83,6 +86,11 @@ class World:
         self.neck = np.zeros((n, 2))  # pan_rad, tilt_rad
         self.neck_target = np.zeros((n, 2))
         self.odometry = np.zeros((n, 3))  # x_m, y_m, angle_rad in each robot's own frame
+        self._buffer = pymunk.batch.Buffer()
+        self._body_ids = np.zeros(0, dtype=np.int64)
+        self._robot_rows: np.ndarray | None = None
+        self._control_rows = np.zeros(0, dtype=np.intp)
+        self._ball_row = 0
 
     # -- construction -------------------------------------------------------------
     def _static_segment(self, a: tuple[float, float], b: tuple[float, float], cat: int) -> None:
@@ -190,12 +198,16 @@ class World:
         moving = np.abs(cmd) > 0
         actual[:, :2] += moving[:, :2] * r.gait_noise_mps * noise[:, 3:5]
         actual[:, 2] += moving[:, 2] * r.gait_noise_radps * noise[:, 5]
-        for i, (body, control) in enumerate(zip(self.robot_bodies, self._controls, strict=True)):
-            fwd, left, turn = actual[i]
-            mid = body.angle + 0.5 * turn * period_s
-            c, s = math.cos(mid), math.sin(mid)
-            control.velocity = (fwd * c - left * s, fwd * s + left * c)
-            control.angular_velocity = turn
+        bodies = self._read_bodies()
+        mid = bodies[self._robot_rows, 0] + 0.5 * actual[:, 2] * period_s
+        c, s = np.cos(mid), np.sin(mid)
+        velocities = bodies[:, 3:6].copy()  # vx, vy, w of every body, changed for controls only
+        velocities[self._control_rows, 0] = actual[:, 0] * c - actual[:, 1] * s
+        velocities[self._control_rows, 1] = actual[:, 0] * s + actual[:, 1] * c
+        velocities[self._control_rows, 2] = actual[:, 2]
+        out = pymunk.batch.Buffer()
+        out.set_float_buf(velocities.ravel())
+        pymunk.batch.set_space_bodies(self.space, _SET_FIELDS, out)
         self._integrate_odometry(period_s)
         self._move_necks(period_s)
         step, dt = self.space.step, self.dt_s
@@ -219,14 +231,23 @@ class World:
         self.neck += np.clip(self.neck_target - self.neck, -step, step)
 
     # -- reading --------------------------------------------------------------------
+    def _read_bodies(self) -> np.ndarray:
+        """(bodies, 6) angle, x, y, vx, vy, w of every body in the space's native order."""
+        buf = self._buffer
+        buf.clear()
+        pymunk.batch.get_space_bodies(self.space, _READ_FIELDS, buf)
+        rows = np.frombuffer(buf.float_buf()).reshape(-1, 6)
+        if self._robot_rows is None or len(self._body_ids) != rows.shape[0]:
+            self._body_ids = np.frombuffer(buf.int_buf(), dtype=np.int64).copy()
+            where = {int(bid): k for k, bid in enumerate(self._body_ids)}
+            self._ball_row = where[self.ball_body.id]
+            self._robot_rows = np.array([where[b.id] for b in self.robot_bodies], dtype=np.intp)
+            self._control_rows = np.array([where[b.id] for b in self._controls], dtype=np.intp)
+        return rows
+
     def state(self) -> WorldState:
         """A copy of the ground truth now."""
-        b = self.ball_body
-        ball = np.array((*b.position, *b.velocity))
-        robots = np.array(
-            [
-                (*rb.position, rb.angle, *rb.velocity, rb.angular_velocity)
-                for rb in self.robot_bodies
-            ]
-        ).reshape(len(self.robot_bodies), 6)
+        rows = self._read_bodies()
+        ball = rows[self._ball_row, 1:5].copy()
+        robots = rows[self._robot_rows][:, [1, 2, 0, 3, 4, 5]]
         return WorldState(self.tick, ball, robots, self.neck.copy())

@@ -98,7 +98,9 @@ class EndHalf(Action):
     def execute(self, state: GameState, config: RefereeConfig) -> tuple[GameState, list[Event]]:
         first = config.first_kickoff
         kicker = first if (state.half + 1) % 2 == 1 else other(first)
-        new = dataclasses.replace(state, half=state.half + 1, clock_s=0.0, home_side=-state.home_side)
+        new = dataclasses.replace(
+            state, half=state.half + 1, clock_s=0.0, home_side=-state.home_side
+        )
         placed, events = PlaceForKickOff(kicker).execute(
             dataclasses.replace(new, mode=PlayMode.READY), config
         )

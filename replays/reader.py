@@ -55,7 +55,8 @@ def read_replay(path: str | Path) -> Replay:
     version = header.get("format_version")
     if version != FORMAT_VERSION:
         raise ReplayError(
-            f"{path}: replay format version {version!r}; this program reads version {FORMAT_VERSION}"
+            f"{path}: replay format version {version!r}; "
+            f"this program reads version {FORMAT_VERSION}"
         )
     replay = Replay(path, header, problem=problem)
     n = len(header["robot_names"])
