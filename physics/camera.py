@@ -275,8 +275,9 @@ class Camera:
         cams, objs = fan.camera[keep], fan.obj[keep]
         seen, rel = (fan.in_fov & ~blocked)[keep], fan.cam_rel[keep]
         e_lo, e_hi, hv = fan.e_lo[keep], fan.e_hi[keep], self._half_v
-        lo_rel = np.where(seen, rel, np.inf).min(axis=1)
-        hi_rel = np.where(seen, rel, -np.inf).max(axis=1)
+        step = fan.half[keep] / rel.shape[1]  # each ray stands for a sub-interval of 2 * step
+        lo_rel = np.maximum(np.where(seen, rel, np.inf).min(axis=1) - step, -self._half_h)
+        hi_rel = np.minimum(np.where(seen, rel, -np.inf).max(axis=1) + step, self._half_h)
         (w2, h2), (sw, sh) = self._centre_px, self._px_scale
         left = np.clip(np.floor(w2 - np.tan(hi_rel) * sw), 0, 2 * w2).astype(int).tolist()
         right = np.clip(np.ceil(w2 - np.tan(lo_rel) * sw), 0, 2 * w2).astype(int).tolist()

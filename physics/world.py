@@ -33,6 +33,7 @@ CAT_POLE = 1 << 2
 CAT_BALL = 1 << 3
 CAT_ROBOT = 1 << 4
 GRAVITY_MPS2 = 9.81
+COLLISION_SLOP_M = 0.0005
 _BF = pymunk.batch.BodyFields
 _READ_FIELDS = _BF.BODY_ID | _BF.ANGLE | _BF.POSITION | _BF.VELOCITY | _BF.ANGULAR_VELOCITY
 _SET_FIELDS = _BF.VELOCITY | _BF.ANGULAR_VELOCITY
@@ -73,6 +74,7 @@ class World:
         self._rng = rng
         self.space = pymunk.Space()
         self.space.damping = 1.0 - ball.damping_per_s
+        self.space.collision_slop = COLLISION_SLOP_M  # pymunk's default 0.1 is 10 cm here
         self._add_walls()
         self._add_poles()
         self.ball_body = self._add_ball()
@@ -100,18 +102,20 @@ class World:
         self.space.add(seg)
 
     def _add_walls(self) -> None:
+        """Walls and goal boxes; each segment's inner face lies on the line it stands for."""
         f = self.field
         hl, hw, gw, gd = f.half_length_m, f.half_width_m, f.goal_width_m / 2, f.goal_depth_m
-        self._static_segment((-hl, hw), (hl, hw), CAT_WALL)
-        self._static_segment((-hl, -hw), (hl, -hw), CAT_WALL)
+        t = f.wall_thickness_m / 2
+        self._static_segment((-hl - t, hw + t), (hl + t, hw + t), CAT_WALL)
+        self._static_segment((-hl - t, -hw - t), (hl + t, -hw - t), CAT_WALL)
         for sx in (-1.0, 1.0):
-            x = sx * hl
-            self._static_segment((x, hw), (x, gw), CAT_WALL)
-            self._static_segment((x, -hw), (x, -gw), CAT_WALL)
-            back = sx * (hl + gd)
-            self._static_segment((x, gw), (back, gw), CAT_GOAL)
-            self._static_segment((x, -gw), (back, -gw), CAT_GOAL)
-            self._static_segment((back, gw), (back, -gw), CAT_GOAL)
+            x = sx * (hl + t)
+            self._static_segment((x, hw + t), (x, gw + t), CAT_WALL)
+            self._static_segment((x, -hw - t), (x, -gw - t), CAT_WALL)
+            back = sx * (hl + gd + t)
+            self._static_segment((sx * hl, gw + t), (back, gw + t), CAT_GOAL)
+            self._static_segment((sx * hl, -gw - t), (back, -gw - t), CAT_GOAL)
+            self._static_segment((back, gw + t), (back, -gw - t), CAT_GOAL)
 
     def _add_poles(self) -> None:
         for lm in self.field.landmarks():

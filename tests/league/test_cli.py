@@ -1,0 +1,50 @@
+"""The `legged match` command as a user runs it."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from league.cli import main
+
+LEGGED = [sys.executable, "-m", "league"]
+
+
+def test_match_json_reports_score_time_and_event_counts(tmp_path, capsys):
+    out = tmp_path / "m.replay"
+    assert main(["match", "--seed", "2", "--duration", "20", "--out", str(out), "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["seed"] == 2 and result["replay"] == str(out) and out.exists()
+    assert set(result["score"]) == {"home", "away"}
+    assert result["sim_seconds"] >= 20 and result["realtime_factor"] > 0
+    assert result["events"]["full_time"] == 1 and result["events"]["kick_off"] >= 2
+    goals = result["events"].get("goal", 0)
+    assert goals == result["score"]["home"] + result["score"]["away"]
+
+
+def test_match_without_arguments_writes_a_replay_in_the_current_folder(tmp_path):
+    # a full match takes a few seconds; --duration keeps this one short
+    done = subprocess.run(
+        [*LEGGED, "match", "--duration", "10"], cwd=tmp_path, capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "match-0.replay").exists()
+    assert "replay:" in done.stdout
+
+
+def test_bad_config_exits_2_with_one_line_no_traceback_and_no_replay(tmp_path):
+    cfg = tmp_path / "bad.toml"
+    cfg.write_text("seed = 1\nspeed = 3\n")
+    done = subprocess.run(
+        [*LEGGED, "match", "--config", str(cfg)], cwd=tmp_path, capture_output=True, text=True
+    )
+    assert done.returncode == 2
+    assert "Traceback" not in done.stderr
+    assert str(cfg) in done.stderr and "speed: unknown key" in done.stderr
+    assert not list(tmp_path.glob("*.replay*"))
+
+
+def test_unknown_player_spec_exits_2(tmp_path, capsys):
+    assert main(["match", "--home", "goalie,striker,idle", "--no-replay"]) == 2
+    assert "striker" in capsys.readouterr().err
