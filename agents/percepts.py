@@ -2,12 +2,15 @@
 
 An Observation holds only the robot's own senses: camera detections, neck angles, its own
 odometry, and the game state as a robot hears it from the referee. Never the ground truth.
+Per-period messages are immutable named tuples (cheap to make ten times a second per robot);
+descriptions that live longer are frozen dataclasses.
 """
 
 from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 from physics.camera import Detection
 
@@ -24,8 +27,7 @@ class MacroAction(enum.Enum):
     STOP = "stop"
 
 
-@dataclass(frozen=True, slots=True)
-class Walk:
+class Walk(NamedTuple):
     """A body-frame walk request; the gait clips it to the robot's top speeds."""
 
     forward_mps: float = 0.0
@@ -33,8 +35,7 @@ class Walk:
     turn_radps: float = 0.0
 
 
-@dataclass(frozen=True, slots=True)
-class Command:
+class Command(NamedTuple):
     """One control period's request: a walk (or a macro action) and a neck target."""
 
     walk: Walk | MacroAction = Walk()
@@ -42,8 +43,7 @@ class Command:
     tilt_rad: float = 0.0
 
 
-@dataclass(frozen=True, slots=True)
-class GameInfo:
+class GameInfo(NamedTuple):
     """The game state as a robot hears it (the referee's broadcast)."""
 
     play_mode: str  # "initial", "ready", "set", "playing", "finished"
@@ -57,8 +57,7 @@ class GameInfo:
     secs_remaining: float = 0.0
 
 
-@dataclass(frozen=True, slots=True)
-class Observation:
+class Observation(NamedTuple):
     """Everything one robot knows at the start of a control period."""
 
     time_s: float  # game time since the match began, as the robot's clock has it

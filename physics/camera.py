@@ -279,10 +279,11 @@ class Camera:
         lo_rel = np.maximum(np.where(seen, rel, np.inf).min(axis=1) - step, -self._half_h)
         hi_rel = np.minimum(np.where(seen, rel, -np.inf).max(axis=1) + step, self._half_h)
         (w2, h2), (sw, sh) = self._centre_px, self._px_scale
-        left = np.clip(np.floor(w2 - np.tan(hi_rel) * sw), 0, 2 * w2).astype(int).tolist()
-        right = np.clip(np.ceil(w2 - np.tan(lo_rel) * sw), 0, 2 * w2).astype(int).tolist()
-        top = np.clip(np.floor(h2 - np.tan(np.minimum(e_hi, hv)) * sh), 0, 2 * h2)
-        bottom = np.clip(np.ceil(h2 - np.tan(np.maximum(e_lo, -hv)) * sh), 0, 2 * h2)
+        # angles are already inside the field of view; the bounds only absorb rounding
+        left = np.maximum(np.floor(w2 - np.tan(hi_rel) * sw), 0).astype(int).tolist()
+        right = np.minimum(np.ceil(w2 - np.tan(lo_rel) * sw), 2 * w2).astype(int).tolist()
+        top = np.maximum(np.floor(h2 - np.tan(np.minimum(e_hi, hv)) * sh), 0)
+        bottom = np.minimum(np.ceil(h2 - np.tan(np.maximum(e_lo, -hv)) * sh), 2 * h2)
         pans = necks[cams, 0]
         cam_bearing = wrap(fan.centre[keep] - robots[cams, 2] - pans)
         cam_bearing += spec.bearing_noise_rad * noise_b[keep]

@@ -18,6 +18,7 @@ Collision categories (pymunk ShapeFilter bits):
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -83,6 +84,12 @@ class World:
         self.robot_shapes: list[pymunk.Poly] = []
         for i in range(len(robot_names)):
             self._add_robot(i)
+        self._step = _direct_stepper(self.space)
+        self._gait_scale = robot.gait_noise_scale
+        self._gait_abs = np.array(
+            [robot.gait_noise_mps, robot.gait_noise_mps, robot.gait_noise_radps]
+        )
+        self._odo_scale = robot.odometry_noise_scale
         n = len(robot_names)
         self.walk_cmd = np.zeros((n, 3))  # forward_mps, left_mps, turn_radps (body frame)
         self.neck = np.zeros((n, 2))  # pan_rad, tilt_rad
@@ -192,47 +199,45 @@ class World:
 
     # -- time -----------------------------------------------------------------------
     def advance(self, ticks: int) -> None:
-        """Run `ticks` physics steps with the current walk and neck commands."""
+        """Run `ticks` physics steps with the current walk and neck commands.
+
+        The gait noise and odometry noise of the period are drawn once, together.
+        """
         period_s = ticks * self.dt_s
-        n = len(self.robot_bodies)
-        r = self.robot_spec
-        noise = self._rng.standard_normal((n, 6))
+        noise = self._rng.standard_normal((len(self.robot_bodies), 9))
         cmd = self.walk_cmd
-        actual = cmd * (1.0 + r.gait_noise_scale * noise[:, :3])
-        moving = np.abs(cmd) > 0
-        actual[:, :2] += moving[:, :2] * r.gait_noise_mps * noise[:, 3:5]
-        actual[:, 2] += moving[:, 2] * r.gait_noise_radps * noise[:, 5]
+        actual = cmd * (1.0 + self._gait_scale * noise[:, :3]) + (cmd != 0) * (
+            self._gait_abs * noise[:, 3:6]
+        )
         bodies = self._read_bodies()
-        mid = bodies[self._robot_rows, 0] + 0.5 * actual[:, 2] * period_s
-        c, s = np.cos(mid), np.sin(mid)
+        heading = bodies[self._robot_rows, 0] + 0.5 * actual[:, 2] * period_s
+        world_v = (actual[:, 0] + 1j * actual[:, 1]) * np.exp(1j * heading)
         velocities = bodies[:, 3:6].copy()  # vx, vy, w of every body, changed for controls only
-        velocities[self._control_rows, 0] = actual[:, 0] * c - actual[:, 1] * s
-        velocities[self._control_rows, 1] = actual[:, 0] * s + actual[:, 1] * c
+        velocities[self._control_rows, 0] = world_v.real
+        velocities[self._control_rows, 1] = world_v.imag
         velocities[self._control_rows, 2] = actual[:, 2]
         out = pymunk.batch.Buffer()
         out.set_float_buf(velocities.ravel())
         pymunk.batch.set_space_bodies(self.space, _SET_FIELDS, out)
-        self._integrate_odometry(period_s)
+        self._integrate_odometry(cmd * period_s * (1.0 + self._odo_scale * noise[:, 6:9]))
         self._move_necks(period_s)
-        step, dt = self.space.step, self.dt_s
+        step, dt = self._step, self.dt_s
         for _ in range(ticks):
             step(dt)
         self.tick += ticks
 
-    def _integrate_odometry(self, period_s: float) -> None:
-        noise = self._rng.standard_normal((len(self.robot_bodies), 3))
-        inc = self.walk_cmd * period_s * (1.0 + self.robot_spec.odometry_noise_scale * noise)
-        mid = self.odometry[:, 2] + 0.5 * inc[:, 2]
-        c, s = np.cos(mid), np.sin(mid)
-        self.odometry[:, 0] += inc[:, 0] * c - inc[:, 1] * s
-        self.odometry[:, 1] += inc[:, 0] * s + inc[:, 1] * c
-        self.odometry[:, 2] = (
-            np.remainder(self.odometry[:, 2] + inc[:, 2] + np.pi, 2 * np.pi) - np.pi
-        )
+    def _integrate_odometry(self, inc: np.ndarray) -> None:
+        """Add body-frame increments (forward_m, left_m, turn_rad) to each robot's odometry."""
+        odo = self.odometry
+        heading = odo[:, 2] + 0.5 * inc[:, 2]
+        step = (inc[:, 0] + 1j * inc[:, 1]) * np.exp(1j * heading)
+        odo[:, 0] += step.real
+        odo[:, 1] += step.imag
+        odo[:, 2] = np.remainder(odo[:, 2] + inc[:, 2] + np.pi, 2 * np.pi) - np.pi
 
     def _move_necks(self, period_s: float) -> None:
         step = self.robot_spec.neck_speed_radps * period_s
-        self.neck += np.clip(self.neck_target - self.neck, -step, step)
+        self.neck += np.minimum(np.maximum(self.neck_target - self.neck, -step), step)
 
     # -- reading --------------------------------------------------------------------
     def _read_bodies(self) -> np.ndarray:
@@ -255,3 +260,29 @@ class World:
         ball = rows[self._ball_row, 1:5].copy()
         robots = rows[self._robot_rows][:, [1, 2, 0, 3, 4, 5]]
         return WorldState(self.tick, ball, robots, self.neck.copy())
+
+
+def _direct_stepper(space: pymunk.Space) -> Callable[[float], None]:
+    """A step function for a space whose bodies are all added before the first step.
+
+    `pymunk.Space.step` spends about 2.4 us of Python per call around Chipmunk's own step
+    (deferred adds and removes, post-step callbacks), a third of a step here. The world
+    adds nothing during a step and registers no callbacks, so after one ordinary step
+    (which checks every body's mass) it calls Chipmunk directly. Falls back to
+    `Space.step` if pymunk's internals are not as expected.
+    """
+    lib, handle = getattr(pymunk, "_chipmunk", None), getattr(space, "_space", None)
+    if lib is None or handle is None or not hasattr(lib.lib, "cpSpaceStep"):
+        return space.step
+    raw = lib.lib.cpSpaceStep
+    checked = False
+
+    def step(dt: float) -> None:
+        nonlocal checked
+        if checked:
+            raw(handle, dt)
+        else:
+            space.step(dt)
+            checked = True
+
+    return step

@@ -1,0 +1,96 @@
+"""Speed figures: `python benchmarks/run.py [--quick]`. Prints one line per figure.
+
+- real-time factor of a full 3 v 3 scripted match (one core, with and without a replay)
+- physics step time (the pymunk space of a match)
+- camera: rays per second, numpy (all cameras at once) vs pymunk segment queries
+- tree method: fixed-order build on 1,364 x 10, propagation of 834,768 inputs
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from league.config import MatchConfig
+from league.match import Match
+
+
+def best_of(fn: Callable[[], object], repeat: int) -> float:
+    times = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - start)
+    return min(times)
+
+
+def bench_match(quick: bool) -> None:
+    half_s = 120.0 if quick else 600.0
+    for with_replay in (False, True):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = Path(tmp) / "m.replay" if with_replay else None
+            result = Match(MatchConfig(seed=0, half_s=half_s)).run(out)
+            size = os.path.getsize(out) / 1e6 if out else 0.0
+        label = "with replay" if with_replay else "no replay  "
+        extra = f", replay {size:.2f} MB" if with_replay else ""
+        print(
+            f"match {label}: {result.sim_seconds:.0f} s game in {result.wall_seconds:.2f} s wall"
+            f" = {result.realtime_factor:.0f}x real time{extra}"
+        )
+
+
+def bench_physics() -> None:
+    match = Match(MatchConfig(seed=0, half_s=60.0))
+    match.run(None)
+    space, dt, n = match.world.space, match.config.dt_s, 20000
+    seconds = best_of(lambda: [space.step(dt) for _ in range(n)], 3)
+    print(f"physics step: {seconds / n * 1e6:.2f} us per step ({len(space.bodies)} bodies)")
+    advance = best_of(lambda: match.world.advance(10), 200)
+    print(f"world.advance(10 steps) incl. gait and necks: {advance * 1e6:.1f} us")
+
+
+def bench_camera() -> None:
+    match = Match(MatchConfig(seed=0, half_s=30.0))
+    match.run(None)
+    cam, st = match.camera, match.world.state()
+    rng = np.random.default_rng(0)
+    fan = cam.fan(st.robots, st.necks, st.ball)
+    rays = fan.angles.size
+    reps = 2000
+    t_numpy = best_of(lambda: [cam.occlusion_numpy(st.robots, fan) for _ in range(reps)], 3)
+    t_pymunk = best_of(lambda: cam.occlusion_pymunk(match.world.space, fan), 5)
+    t_detect = best_of(
+        lambda: [cam.detect(st.robots, st.necks, st.ball, rng) for _ in range(reps)], 3
+    )
+    print(
+        f"camera rays: numpy {rays * reps / t_numpy:,.0f} rays/s, pymunk {rays / t_pymunk:,.0f}"
+        f" rays/s ({rays} rays in view of 6 cameras)"
+    )
+    print(f"camera detect, all 6 robots: {t_detect / reps * 1e6:.1f} us per control period")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--quick", action="store_true", help="shorter match")
+    args = parser.parse_args()
+    bench_match(args.quick)
+    bench_physics()
+    bench_camera()
+    try:
+        from benchmarks.trees import bench_trees
+    except ImportError:
+        return
+    bench_trees()
+
+
+if __name__ == "__main__":
+    main()
