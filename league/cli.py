@@ -9,11 +9,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from league.errors import CliError
+
 EXIT_USAGE = 2
-
-
-class CliError(Exception):
-    """A user error: printed as one line on stderr, exit code 2, no traceback."""
 
 
 def _match_parser(sub: Any) -> None:
@@ -69,7 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
     _match_parser(sub)
     from league.cli_tree import add_tree_parser
 
-    add_tree_parser(sub, CliError)
+    add_tree_parser(sub)
     return parser
 
 
