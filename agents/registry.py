@@ -2,6 +2,7 @@
 
 A team spec is either a named team ("scripted", "idle") or a comma-separated list of player
 specs, one per robot ("goalie,attacker,attacker"). Robot 0 is the goalie by convention.
+"tree:PATH" is the paper's tree agent playing with the tree set saved at PATH.
 """
 
 from __future__ import annotations
@@ -56,7 +57,7 @@ def team_players(spec: str, size: int) -> tuple[str, ...]:
                 f"team {spec!r}: expected {size} players (one per robot), got {len(players)}"
             )
     for p in players:
-        if p not in PLAYERS:
+        if p not in PLAYERS and not p.startswith("tree:"):
             known = ", ".join(sorted(PLAYERS) + sorted(TEAMS))
             raise PlayerSpecError(f"player {p!r} in team {spec!r}: unknown (known: {known})")
     return players

@@ -71,7 +71,7 @@ class Match:
         world_rng, self._camera_rng, player_rng = root.spawn(3)
         self.world = World(c.field, c.robot, c.ball, self.names, world_rng, c.dt_s)
         self.camera = Camera(c.camera, c.field, c.robot, c.ball, colours)
-        self.players = players or [make_player(s) for s in self.player_specs]
+        self.players = players or [make_player(s, c.field) for s in self.player_specs]
         seeds = player_rng.integers(0, 2**31, size=len(self.players))
         for i, p in enumerate(self.players):
             info = PlayerInfo(self.teams[i], i % c.team_size, colours[i], self.player_specs[i])
@@ -137,7 +137,7 @@ class Match:
             frames += 1
             if self.state.mode is PlayMode.FINISHED:
                 return frames
-            self._act(st)
+            self._act(st, writer)
             world.advance(c.control_period_ticks)
 
     def _referee_step(self, dt: float, writer: ReplayWriter | None) -> None:
@@ -178,7 +178,7 @@ class Match:
             f.goal_colour(side), f.goal_colour(-side), False, remaining,
         )  # fmt: skip
 
-    def _act(self, st: Any) -> None:
+    def _act(self, st: Any, writer: ReplayWriter | None = None) -> None:
         world = self.world
         detections = self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng)
         infos = {t: self._game_info(t) for t in ("home", "away")}
@@ -192,6 +192,10 @@ class Match:
             w = walk_for(cmd.walk, obs)
             world.set_walk(i, w.forward_mps, w.left_mps, w.turn_radps)
             world.set_neck(i, cmd.pan_rad, cmd.tilt_rad)
+            if writer is not None:
+                trace = player.trace()
+                if trace is not None:
+                    writer.trace(st.tick, self.names[i], trace)
 
 
 def run_match(config: MatchConfig, out: str | Path | None = None) -> MatchResult:

@@ -55,6 +55,8 @@ class CompiledTree:
             if node.is_leaf:
                 for c, r in node.ratios().items():
                     self.ratio[n_id, class_id[c]] = r
+        single = (self.ratio == 1.0).sum(axis=1) == 1
+        self.pure_class = np.where(single, self.ratio.argmax(axis=1), -1)  # leaves of one class
 
     def encode(self, dists: Sequence[Mapping[str, Mapping[str, float]]]) -> dict[str, np.ndarray]:
         """Per-attribute (n, q_a) arrays from a list of {attr: {value: p}} (unknown values drop)."""
@@ -72,7 +74,9 @@ class CompiledTree:
     def propagate(self, inputs: Mapping[str, np.ndarray]) -> np.ndarray:
         """(n, classes) raw class probabilities (before the missing-mass compensation)."""
         n = len(next(iter(inputs.values()))) if inputs else 0
-        out = np.zeros((n, len(self.classes)))
+        n_classes = len(self.classes)
+        flat_out = np.zeros(n * n_classes)
+        out = np.zeros((n, n_classes))
         inp = np.arange(n)
         node = np.zeros(n, dtype=np.int64)
         prob = np.ones(n)
@@ -81,25 +85,59 @@ class CompiledTree:
             attr = self.node_attr[node]
             leaf = attr < 0
             if leaf.any():
-                weights = prob[leaf, None] * self.ratio[node[leaf]]
-                for j in range(len(self.classes)):
-                    out[:, j] += np.bincount(inp[leaf], weights=weights[:, j], minlength=n)
-            parts = []
-            for a in np.unique(attr[~leaf]):
-                sel = np.flatnonzero(attr == a)
-                arr = arrays[a]
-                if arr is None:
-                    raise KeyError(f"no distribution for attribute {self.attributes[a]!r}")
-                p = arr[inp[sel]]
-                ch = self.child[node[sel], : p.shape[1]]
-                f, v = np.nonzero((p > 0) & (ch >= 0))
-                parts.append((inp[sel][f], ch[f, v], prob[sel][f] * p[f, v]))
-            if not parts:
+                self._deposit(inp[leaf], node[leaf], prob[leaf], flat_out, out)
+                inner = ~leaf
+                inp, node, prob, attr = inp[inner], node[inner], prob[inner], attr[inner]
+            if not inp.size:
                 break
+            present = np.flatnonzero(np.bincount(attr, minlength=len(self.attributes)))
+            parts = [self._expand(inp, node, prob, attr, int(a), arrays) for a in present]
             inp = np.concatenate([x[0] for x in parts])
             node = np.concatenate([x[1] for x in parts])
             prob = np.concatenate([x[2] for x in parts])
-        return out
+        return out + flat_out.reshape(n, n_classes)
+
+    def _expand(
+        self,
+        inp: np.ndarray,
+        node: np.ndarray,
+        prob: np.ndarray,
+        attr: np.ndarray,
+        a: int,
+        arrays: list[np.ndarray | None],
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Children of the frontier entries at nodes testing attribute `a`."""
+        arr = arrays[a]
+        if arr is None:
+            raise KeyError(f"no distribution for attribute {self.attributes[a]!r}")
+        if len(arrays) > 1 and not (attr == a).all():
+            sel = np.flatnonzero(attr == a)
+            inp, node, prob = inp[sel], node[sel], prob[sel]
+        p = arr[inp]
+        nz = np.flatnonzero(p)  # 1-D search is several times faster than 2-D nonzero
+        q = p.shape[1]
+        f, v = nz // q, nz % q
+        child = self.child[node[f], v]
+        keep = np.flatnonzero(child >= 0)  # a value never seen under a node has no branch
+        f = f[keep]
+        return inp[f], child[keep], prob[f] * p.ravel()[nz[keep]]
+
+    def _deposit(
+        self, inp: np.ndarray, node: np.ndarray, prob: np.ndarray, flat: np.ndarray, out: np.ndarray
+    ) -> None:
+        """Add path probability times leaf ratio; pure leaves take one bincount."""
+        n_classes = len(self.classes)
+        cls = self.pure_class[node]
+        pure = cls >= 0
+        if pure.any():
+            flat += np.bincount(
+                inp[pure] * n_classes + cls[pure], weights=prob[pure], minlength=flat.size
+            )
+        if not pure.all():
+            mixed = ~pure
+            rows, weights = inp[mixed], prob[mixed, None] * self.ratio[node[mixed]]
+            for j in range(n_classes):
+                out[:, j] += np.bincount(rows, weights=weights[:, j], minlength=out.shape[0])
 
     def lookup(self, codes: np.ndarray) -> np.ndarray:
         """(n, classes) leaf ratios for one-hot inputs given as value indices (n, attributes);
