@@ -12,6 +12,7 @@ from collections.abc import Callable
 from agents.api import Agent
 from agents.percepts import Command, Observation, PlayerInfo, Walk
 from agents.scripted import Attacker, Goalie
+from physics.field import FieldSpec
 
 
 class Idle:
@@ -63,11 +64,20 @@ def team_players(spec: str, size: int) -> tuple[str, ...]:
     return players
 
 
-def make_player(spec: str) -> Agent:
-    """A fresh player from its spec string."""
+def make_player(spec: str, field: FieldSpec | None = None) -> Agent:
+    """A fresh player from its spec string; "tree:PATH" loads a tree set for the tree agent."""
+    if spec.startswith("tree:"):
+        from agents.tree.agent import TreeAgent
+        from agents.tree.model import TreeFileError
+        from agents.tree.prediction import TreeSet
+
+        try:
+            trees = TreeSet.load(spec[len("tree:") :])
+        except TreeFileError as exc:
+            raise PlayerSpecError(f"player {spec!r}: {exc}") from None
+        return TreeAgent(trees, field or FieldSpec())
     try:
         return PLAYERS[spec]()
     except KeyError:
-        raise PlayerSpecError(
-            f"player {spec!r}: unknown (known: {', '.join(sorted(PLAYERS))})"
-        ) from None
+        known = ", ".join(sorted(PLAYERS))
+        raise PlayerSpecError(f"player {spec!r}: unknown (known: {known}, tree:PATH)") from None
