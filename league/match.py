@@ -121,7 +121,8 @@ class Match:
 
     def _summary(self) -> dict[str, Any]:
         s = self.state
-        return {"score": {"home": s.home_score, "away": s.away_score}, "event_counts": dict(self.counts)}
+        score = {"home": s.home_score, "away": s.away_score}
+        return {"score": score, "event_counts": dict(self.counts)}
 
     def _loop(self, writer: ReplayWriter | None) -> int:
         c, world = self.config, self.world
