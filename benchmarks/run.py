@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import sys
 import tempfile
 import time
@@ -33,18 +34,22 @@ def best_of(fn: Callable[[], object], repeat: int) -> float:
     return min(times)
 
 
-def bench_match(quick: bool) -> None:
+def bench_match(quick: bool, repeat: int) -> None:
+    """Best and median of `repeat` runs: this machine's timings vary by tens of percent."""
     half_s = 120.0 if quick else 600.0
     for with_replay in (False, True):
-        with tempfile.TemporaryDirectory() as tmp:
-            out = Path(tmp) / "m.replay" if with_replay else None
-            result = Match(MatchConfig(seed=0, half_s=half_s)).run(out)
-            size = os.path.getsize(out) / 1e6 if out else 0.0
+        factors, size = [], 0.0
+        for _ in range(repeat):
+            with tempfile.TemporaryDirectory() as tmp:
+                out = Path(tmp) / "m.replay" if with_replay else None
+                result = Match(MatchConfig(seed=0, half_s=half_s)).run(out)
+                size = os.path.getsize(out) / 1e6 if out else 0.0
+            factors.append(result.realtime_factor)
         label = "with replay" if with_replay else "no replay  "
         extra = f", replay {size:.2f} MB" if with_replay else ""
         print(
-            f"match {label}: {result.sim_seconds:.0f} s game in {result.wall_seconds:.2f} s wall"
-            f" = {result.realtime_factor:.0f}x real time{extra}"
+            f"match {label}: {result.sim_seconds:.0f} s game; real-time factor best "
+            f"{max(factors):.0f}x, median {statistics.median(factors):.0f}x of {repeat}{extra}"
         )
 
 
@@ -81,8 +86,9 @@ def bench_camera() -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--quick", action="store_true", help="shorter match")
+    parser.add_argument("--repeat", type=int, default=3, help="runs per match figure")
     args = parser.parse_args()
-    bench_match(args.quick)
+    bench_match(args.quick, args.repeat)
     bench_physics()
     bench_camera()
     try:

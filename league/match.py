@@ -183,20 +183,22 @@ class Match:
         world = self.world
         detections = self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng)
         infos = {t: self._game_info(t) for t in ("home", "away")}
-        odo = world.odometry.tolist()
+        odo, necks = world.odometry.tolist(), world.neck.tolist()
+        now, period = self.state.time_s, self.config.period_s
+        walks, targets = [], []
         for i, player in enumerate(self.players):
+            pan, tilt = necks[i]
             obs = Observation(
-                self.state.time_s, detections[i], float(world.neck[i, 0]), float(world.neck[i, 1]),
-                tuple(odo[i]), infos[self.teams[i]], self.config.period_s,
-            )  # fmt: skip
+                now, detections[i], pan, tilt, tuple(odo[i]), infos[self.teams[i]], period
+            )
             cmd: Command = player.act(obs)
-            w = walk_for(cmd.walk, obs)
-            world.set_walk(i, w.forward_mps, w.left_mps, w.turn_radps)
-            world.set_neck(i, cmd.pan_rad, cmd.tilt_rad)
+            walks.append(walk_for(cmd.walk, obs))
+            targets.append((cmd.pan_rad, cmd.tilt_rad))
             if writer is not None:
                 trace = player.trace()
                 if trace is not None:
                     writer.trace(st.tick, self.names[i], trace)
+        world.set_commands(np.array(walks, dtype=float), np.array(targets, dtype=float))
 
 
 def run_match(config: MatchConfig, out: str | Path | None = None) -> MatchResult:

@@ -160,12 +160,13 @@ class Camera:
         self._own_rows, self._own_cols = self.robot_index[own], own
         self._half_h, self._half_v = spec.fov_h_rad / 2, spec.fov_v_rad / 2
         self._tan_h = math.tan(spec.fov_h_rad / 2)
+        self._tan_v = math.tan(spec.fov_v_rad / 2)
         self._miss_z = _normal_quantile(1.0 - spec.miss_probability)
         self._min_frac = max(spec.min_visible_fraction, 1e-9)
         w2, h2 = spec.width_px / 2, spec.height_px / 2
-        self._centre_px = (w2, h2)
-        self._px_scale = (w2 / self._tan_h, h2 / math.tan(spec.fov_v_rad / 2))
-        self._tan_v = math.tan(spec.fov_v_rad / 2)
+        self._px_centre = np.array([[w2], [h2], [w2], [h2]])
+        self._px_scale = np.array([[w2 / self._tan_h], [h2 / self._tan_v]] * 2)
+        self._edge_limit = np.array([[self._half_h], [self._half_v]] * 2)
 
     def fan(self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray) -> RayFan:
         """Rays for every (camera, object) pair that could be in view and in range.
@@ -178,13 +179,14 @@ class Camera:
         xy = np.concatenate((self._static_c, (complex(ball_xy[0], ball_xy[1]),), pos))
         d = xy - cam[:, None]
         dist = np.abs(d)
-        centre = np.angle(d)
+        centre = np.arctan2(d.imag, d.real)
         half = np.arcsin(np.minimum(self.radius / np.maximum(dist, 1e-9), 1.0))
         g = self._n_goals  # goals come first; a goal's extent is the angle between its posts
         to_post_b = self._post_b - cam[:, None]
-        span = np.angle((self._post_a - cam[:, None]) / to_post_b)
+        rel_posts = (self._post_a - cam[:, None]) / to_post_b
+        span = np.arctan2(rel_posts.imag, rel_posts.real)
         half[:, :g] = 0.5 * np.abs(span)
-        centre[:, :g] = np.angle(to_post_b) + 0.5 * span
+        centre[:, :g] = np.arctan2(to_post_b.imag, to_post_b.real) + 0.5 * span
         axis = heading + necks[:, 0]
         rel = np.abs(wrap(centre - axis[:, None]))
         cand = (dist <= self.max_range) & (rel <= self._half_h + half)
@@ -195,9 +197,9 @@ class Camera:
         dist_p = dist[ci, oj]
         length = (dist_p - self.radius[oj])[:, None] + self._zero_rays
         if self._n_goals:  # rays to a goal end on its goal line
-            with np.errstate(divide="ignore", invalid="ignore"):
-                t = (self._goal_x[oj, None] - cam.real[ci, None]) / np.cos(angles)
-            length = np.where(t > 0, t, length)  # NaN (not a goal) compares False
+            # cos is never exactly 0 for a float angle, and NaN (not a goal) compares False
+            t = (self._goal_x[oj, None] - cam.real[ci, None]) / np.cos(angles)
+            length = np.where(t > 0, t, length)
         tilt = necks[ci, 1]
         e_lo = np.arctan2(-self.spec.height_m, dist_p) - tilt  # every object stands on the carpet
         e_hi = np.arctan2(self._z_top_rel[oj], dist_p) - tilt
@@ -246,7 +248,7 @@ class Camera:
     def visible_fraction(self, fan: RayFan, blocked: np.ndarray) -> np.ndarray:
         """(P,) share of rays in view and unblocked, times the share of height in view."""
         k = fan.angles.shape[1]
-        return np.count_nonzero(fan.in_fov & ~blocked, axis=1) * (1.0 / k) * fan.vertical
+        return (fan.in_fov & ~blocked).sum(axis=1) * (1.0 / k) * fan.vertical
 
     def detect(
         self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray, rng: np.random.Generator
@@ -274,40 +276,30 @@ class Camera:
         keep = np.flatnonzero((frac >= self._min_frac) & ~missed)
         cams, objs = fan.camera[keep], fan.obj[keep]
         seen, rel = (fan.in_fov & ~blocked)[keep], fan.cam_rel[keep]
-        e_lo, e_hi, hv = fan.e_lo[keep], fan.e_hi[keep], self._half_v
         step = fan.half[keep] / rel.shape[1]  # each ray stands for a sub-interval of 2 * step
-        lo_rel = np.maximum(np.where(seen, rel, np.inf).min(axis=1) - step, -self._half_h)
-        hi_rel = np.minimum(np.where(seen, rel, -np.inf).max(axis=1) + step, self._half_h)
-        (w2, h2), (sw, sh) = self._centre_px, self._px_scale
-        # angles are already inside the field of view; the bounds only absorb rounding
-        left = np.maximum(np.floor(w2 - np.tan(hi_rel) * sw), 0).astype(int).tolist()
-        right = np.minimum(np.ceil(w2 - np.tan(lo_rel) * sw), 2 * w2).astype(int).tolist()
-        top = np.maximum(np.floor(h2 - np.tan(np.minimum(e_hi, hv)) * sh), 0)
-        bottom = np.minimum(np.ceil(h2 - np.tan(np.maximum(e_lo, -hv)) * sh), 2 * h2)
+        edges = np.empty((4, keep.size))  # angles of the left, top, right, bottom image edges
+        edges[0] = np.where(seen, rel, -np.inf).max(axis=1) + step
+        edges[1] = fan.e_hi[keep]
+        edges[2] = np.where(seen, rel, np.inf).min(axis=1) - step
+        edges[3] = fan.e_lo[keep]
+        edges = np.minimum(np.maximum(edges, -self._edge_limit), self._edge_limit)
+        px = self._px_centre - np.tan(edges) * self._px_scale
+        px[:2] = np.floor(px[:2])
+        px[2:] = np.ceil(px[2:])
+        boxes = np.minimum(np.maximum(px, 0.0), 2 * self._px_centre).astype(int).T.tolist()
         pans = necks[cams, 0]
-        cam_bearing = wrap(fan.centre[keep] - robots[cams, 2] - pans)
-        cam_bearing += spec.bearing_noise_rad * noise_b[keep]
-        distance = fan.dist[keep] * np.maximum(0.05, 1 + spec.distance_noise_frac * noise_d[keep])
-        rows = zip(
-            cams.tolist(),
-            objs.tolist(),
-            wrap(cam_bearing + pans).tolist(),
-            cam_bearing.tolist(),
-            distance.tolist(),
-            (0.5 * (e_lo + e_hi)).tolist(),
-            frac[keep].tolist(),
-            left,
-            top.astype(int).tolist(),
-            right,
-            bottom.astype(int).tolist(),
-            strict=True,
-        )
+        values = np.empty((5, keep.size))  # bearing, camera bearing, distance, elevation, frac
+        values[1] = wrap(fan.centre[keep] - robots[cams, 2] - pans)
+        values[1] += spec.bearing_noise_rad * noise_b[keep]
+        values[0] = wrap(values[1] + pans)
+        values[2] = fan.dist[keep] * np.maximum(0.05, 1 + spec.distance_noise_frac * noise_d[keep])
+        values[3] = 0.5 * (fan.e_lo[keep] + fan.e_hi[keep])
+        values[4] = frac[keep]
+        rows = zip(cams.tolist(), objs.tolist(), values.T.tolist(), boxes, strict=True)
         out: list[list[Detection]] = [[] for _ in range(n)]
         names = self.names
-        for cam, obj, bearing, cbear, dist, elev, vis, x0, y0, x1, y1 in rows:
-            out[cam].append(
-                Detection(names[obj], bearing, cbear, dist, elev, vis, (x0, y0, x1, y1))
-            )
+        for cam, obj, (bearing, cbear, dist, elev, vis), box in rows:
+            out[cam].append(Detection(names[obj], bearing, cbear, dist, elev, vis, tuple(box)))
         return [tuple(d) for d in out]
 
 

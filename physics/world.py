@@ -90,6 +90,14 @@ class World:
             [robot.gait_noise_mps, robot.gait_noise_mps, robot.gait_noise_radps]
         )
         self._odo_scale = robot.odometry_noise_scale
+        self._walk_lo = np.array(
+            [-robot.max_backward_mps, -robot.max_sideways_mps, -robot.max_turn_radps]
+        )
+        self._walk_hi = np.array(
+            [robot.max_forward_mps, robot.max_sideways_mps, robot.max_turn_radps]
+        )
+        self._neck_lo = np.array([robot.pan_min_rad, robot.tilt_min_rad])
+        self._neck_hi = np.array([robot.pan_max_rad, robot.tilt_max_rad])
         n = len(robot_names)
         self.walk_cmd = np.zeros((n, 3))  # forward_mps, left_mps, turn_radps (body frame)
         self.neck = np.zeros((n, 2))  # pan_rad, tilt_rad
@@ -196,6 +204,11 @@ class World:
             min(max(pan_rad, r.pan_min_rad), r.pan_max_rad),
             min(max(tilt_rad, r.tilt_min_rad), r.tilt_max_rad),
         )
+
+    def set_commands(self, walks: np.ndarray, necks: np.ndarray) -> None:
+        """Every robot's walk (N, 3) and neck target (N, 2) at once, clipped as above."""
+        np.minimum(np.maximum(walks, self._walk_lo), self._walk_hi, out=self.walk_cmd)
+        np.minimum(np.maximum(necks, self._neck_lo), self._neck_hi, out=self.neck_target)
 
     # -- time -----------------------------------------------------------------------
     def advance(self, ticks: int) -> None:
