@@ -7,18 +7,19 @@ control period. One seed drives every random choice through separate generator s
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 
 from agents import Agent, Command, GameInfo, Observation, PlayerInfo, make_player, team_players
 from agents.macros import walk_for
 from league.config import MatchConfig
-from physics import Camera, World
+from physics import Camera, Detection, World
 from referee import GameState, PlayMode, Referee, RefereeConfig, Snapshot, kickoff_poses
 from referee.events import KickOffAwarded
 from replays import Frame, ReplayWriter, state_digest
@@ -53,6 +54,16 @@ class MatchResult:
             "frames": self.frames,
             "events": dict(sorted(self.events.items())),
         }
+
+
+class Recorder(Protocol):
+    """Where a match's frames, events and traces go: a replay writer, or a checker."""
+
+    def frame(self, frame: Frame) -> None: ...
+
+    def event(self, event: dict[str, Any]) -> None: ...
+
+    def trace(self, tick: int, player: str, trace: dict[str, Any]) -> None: ...
 
 
 class Match:
@@ -94,13 +105,16 @@ class Match:
                 for n, t, s in zip(self.names, self.teams, self.player_specs, strict=True)
             ],
             "period_s": self.config.period_s,
+            "team_colours": {"home": self.config.home_colour, "away": self.config.away_colour},
+            "objects": list(self.camera.names),
+            "landmarks": [dataclasses.asdict(lm) for lm in self.config.field.landmarks()],
         }
 
     def run(self, out: str | Path | None = None) -> MatchResult:
         start = time.perf_counter()  # wall clock only for the report, never in the replay
         writer = ReplayWriter(out, self.header()) if out is not None else None
         try:
-            frames = self._loop(writer)
+            frames = self.play(writer)
             path = str(writer.close(self._summary())) if writer else None
         except BaseException:
             if writer:
@@ -124,7 +138,8 @@ class Match:
         score = {"home": s.home_score, "away": s.away_score}
         return {"score": score, "event_counts": dict(self.counts)}
 
-    def _loop(self, writer: ReplayWriter | None) -> int:
+    def play(self, writer: Recorder | None) -> int:
+        """Play to full time, handing every frame, event and trace to `writer`."""
         c, world = self.config, self.world
         period = c.period_s
         frames = 0
@@ -133,15 +148,21 @@ class Match:
             self._referee_step(dt, writer)
             dt = period
             st = world.state()
+            finished = self.state.mode is PlayMode.FINISHED
+            detections = (
+                None
+                if finished
+                else self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng)
+            )
             if writer:
-                writer.frame(self._frame(st))
+                writer.frame(self._frame(st, detections))
             frames += 1
-            if self.state.mode is PlayMode.FINISHED:
+            if detections is None:
                 return frames
-            self._act(st, writer)
+            self._act(detections, writer, st.tick)
             world.advance(c.control_period_ticks)
 
-    def _referee_step(self, dt: float, writer: ReplayWriter | None) -> None:
+    def _referee_step(self, dt: float, writer: Recorder | None) -> None:
         b = self.world.ball_body.position
         snap = Snapshot(self.config.field, b.x, b.y, self.config.ball.radius_m)
         self.state, events, actions = self.referee.step(self.state, snap, dt)
@@ -162,11 +183,16 @@ class Match:
                 self.world.place_robot(offset + k, x, y, a)
         self.world.place_ball(0.0, 0.0)
 
-    def _frame(self, st: Any) -> Frame:
+    def _frame(self, st: Any, detections: list[tuple[Detection, ...]] | None) -> Frame:
         s = self.state
+        seen = (
+            self.camera.seen_mask
+            if detections is not None
+            else np.zeros(len(self.names), np.uint32)
+        )
         return Frame(
             st.tick, s.mode.value, s.half, s.home_score, s.away_score, s.clock_s, s.time_s,
-            st.ball, st.robots, st.necks, state_digest(st.ball, st.robots, st.necks),
+            st.ball, st.robots, st.necks, seen, state_digest(st.ball, st.robots, st.necks),
         )  # fmt: skip
 
     def _game_info(self, team: str) -> GameInfo:
@@ -179,9 +205,10 @@ class Match:
             f.goal_colour(side), f.goal_colour(-side), False, remaining,
         )  # fmt: skip
 
-    def _act(self, st: Any, writer: ReplayWriter | None = None) -> None:
+    def _act(
+        self, detections: list[tuple[Detection, ...]], writer: Recorder | None, tick: int
+    ) -> None:
         world = self.world
-        detections = self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng)
         infos = {t: self._game_info(t) for t in ("home", "away")}
         odo, necks = world.odometry.tolist(), world.neck.tolist()
         now, period = self.state.time_s, self.config.period_s
@@ -197,7 +224,7 @@ class Match:
             if writer is not None:
                 trace = player.trace()
                 if trace is not None:
-                    writer.trace(st.tick, self.names[i], trace)
+                    writer.trace(tick, self.names[i], trace)
         world.set_commands(np.array(walks, dtype=float), np.array(targets, dtype=float))
 
 

@@ -156,6 +156,9 @@ class Camera:
         self._goal_x[: self._n_goals] = self._static_c.real[: self._n_goals]
         self._zero_rays = np.zeros(spec.rays_per_object)
         self._box_ids = np.arange(n)
+        if len(self.names) > 32:
+            raise ValueError("at most 32 objects (a replay frame keeps a 32-bit mask per robot)")
+        self.seen_mask = np.zeros(n, dtype=np.uint32)  # bit k: object k detected, last detect()
         own = np.flatnonzero(self.robot_index >= 0)
         self._own_rows, self._own_cols = self.robot_index[own], own
         self._half_h, self._half_v = spec.fov_h_rad / 2, spec.fov_v_rad / 2
@@ -296,6 +299,8 @@ class Camera:
         values[3] = 0.5 * (fan.e_lo[keep] + fan.e_hi[keep])
         values[4] = frac[keep]
         rows = zip(cams.tolist(), objs.tolist(), values.T.tolist(), boxes, strict=True)
+        self.seen_mask = np.zeros(n, dtype=np.uint32)
+        np.add.at(self.seen_mask, cams, (np.uint32(1) << objs.astype(np.uint32)))
         out: list[list[Detection]] = [[] for _ in range(n)]
         names = self.names
         for cam, obj, (bearing, cbear, dist, elev, vis), box in rows:

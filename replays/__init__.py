@@ -1,4 +1,5 @@
-"""Replays: the versioned append-only format, its writer and reader (no pymunk here)."""
+"""Replays: the versioned append-only format, writer, reader, renderer, viewer and video
+export. Nothing here imports pymunk or the simulation."""
 
 from replays.format import FORMAT_VERSION, Frame, ReplayError, state_digest
 from replays.reader import Replay, read_replay

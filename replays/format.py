@@ -1,8 +1,8 @@
 """The replay file format, version 1 (docs/replay-format.md).
 
 A file is the 8-byte magic `LEGGEDRP` followed by records. Each record is
-`type:u8, length:u32 LE, payload, crc32:u32 LE` where the CRC covers the type byte and the
-payload. HEADER, EVENT, TRACE and END payloads are UTF-8 JSON; FRAME payloads are binary.
+`type:u8, length:u32 LE, payload, crc32:u32 LE` where the CRC covers the type, the length
+and the payload. HEADER, EVENT, TRACE and END payloads are UTF-8 JSON; FRAME payloads are binary.
 No pickle. This module imports neither pymunk nor any simulation code.
 """
 
@@ -20,9 +20,27 @@ REC_HEADER, REC_FRAME, REC_EVENT, REC_TRACE, REC_END = 1, 2, 3, 4, 5
 RECORD_NAMES = {1: "header", 2: "frame", 3: "event", 4: "trace", 5: "end"}
 _REC = struct.Struct("<BI")
 _CRC = struct.Struct("<I")
-# tick, play-mode code, half, home score, away score, game clock of the half, match time
-FRAME_HEAD = struct.Struct("<IBBBBdd")
 PLAY_MODES = ("initial", "ready", "set", "playing", "finished")
+
+
+def frame_dtype(n_robots: int) -> np.dtype:
+    """The packed little-endian layout of a frame payload for `n_robots` robots."""
+    return np.dtype(
+        [
+            ("tick", "<u4"),
+            ("mode", "u1"),
+            ("half", "u1"),
+            ("home", "u1"),
+            ("away", "u1"),
+            ("clock", "<f8"),
+            ("time", "<f8"),
+            ("ball", "<f4", (4,)),
+            ("robots", "<f4", (n_robots, 6)),
+            ("necks", "<f4", (n_robots, 2)),
+            ("seen", "<u4", (n_robots,)),
+            ("digest", "<u4"),
+        ]
+    )
 
 
 class ReplayError(ValueError):
@@ -34,8 +52,9 @@ class Frame:
     """One control period's recorded state. Arrays are float32 as stored.
 
     ball: (4,) x_m, y_m, vx_mps, vy_mps; robots: (N, 6) x_m, y_m, angle_rad, vx_mps,
-    vy_mps, w_radps; necks: (N, 2) pan_rad, tilt_rad; digest: crc32 of the full-precision
-    (float64) state, so re-simulation can be checked beyond float32.
+    vy_mps, w_radps; necks: (N, 2) pan_rad, tilt_rad; seen: (N,) bit k set when the robot
+    detected object k of the header's "objects" list this period; digest: crc32 of the
+    full-precision (float64) state, so re-simulation can be checked beyond float32.
     """
 
     tick: int
@@ -48,6 +67,7 @@ class Frame:
     ball: np.ndarray
     robots: np.ndarray
     necks: np.ndarray
+    seen: np.ndarray
     digest: int
 
 
@@ -58,44 +78,43 @@ def state_digest(ball: np.ndarray, robots: np.ndarray, necks: np.ndarray) -> int
 
 
 def encode_record(kind: int, payload: bytes) -> bytes:
-    head = _REC.pack(kind, len(payload))
-    return head + payload + _CRC.pack(zlib.crc32(payload, zlib.crc32(head[:1])))
+    """type, length, payload, then the CRC-32 of all three (the head is protected too)."""
+    body = _REC.pack(kind, len(payload)) + payload
+    return body + _CRC.pack(zlib.crc32(body))
 
 
 def encode_frame(frame: Frame) -> bytes:
-    head = FRAME_HEAD.pack(
+    rec = np.zeros(1, dtype=frame_dtype(frame.robots.shape[0]))
+    rec["tick"], rec["mode"], rec["half"] = (
         frame.tick,
         PLAY_MODES.index(frame.play_mode),
         frame.half,
-        frame.home_score,
-        frame.away_score,
-        frame.clock_s,
-        frame.time_s,
     )
-    arrays = np.concatenate((frame.ball.ravel(), frame.robots.ravel(), frame.necks.ravel()))
-    return head + arrays.astype("<f4").tobytes() + _CRC.pack(frame.digest)
+    rec["home"], rec["away"] = frame.home_score, frame.away_score
+    rec["clock"], rec["time"] = frame.clock_s, frame.time_s
+    rec["ball"], rec["robots"], rec["necks"] = frame.ball, frame.robots, frame.necks
+    rec["seen"], rec["digest"] = frame.seen, frame.digest
+    return rec.tobytes()
 
 
-def decode_frame(payload: bytes, n_robots: int, where: str) -> Frame:
-    n_floats = 4 + 6 * n_robots + 2 * n_robots
-    expected = FRAME_HEAD.size + 4 * n_floats + 4
-    if len(payload) != expected:
-        raise ReplayError(f"{where}: frame of {len(payload)} bytes, expected {expected}")
-    tick, mode, half, home, away, clock, time_s = FRAME_HEAD.unpack_from(payload)
-    if mode >= len(PLAY_MODES):
-        raise ReplayError(f"{where}: unknown play mode code {mode}")
-    floats = np.frombuffer(payload, dtype="<f4", count=n_floats, offset=FRAME_HEAD.size)
-    (digest,) = _CRC.unpack_from(payload, expected - 4)
+def decode_frames(payloads: np.ndarray, n_robots: int) -> np.ndarray:
+    """A structured array of frames from an (F, frame size) uint8 array of payloads."""
+    return payloads.view(frame_dtype(n_robots)).reshape(-1)
+
+
+def frame_from_record(rec: np.void) -> Frame:
+    mode = int(rec["mode"])
     return Frame(
-        tick,
-        PLAY_MODES[mode],
-        half,
-        home,
-        away,
-        clock,
-        time_s,
-        floats[:4].copy(),
-        floats[4 : 4 + 6 * n_robots].reshape(n_robots, 6).copy(),
-        floats[4 + 6 * n_robots :].reshape(n_robots, 2).copy(),
-        digest,
+        int(rec["tick"]),
+        PLAY_MODES[mode] if mode < len(PLAY_MODES) else "unknown",
+        int(rec["half"]),
+        int(rec["home"]),
+        int(rec["away"]),
+        float(rec["clock"]),
+        float(rec["time"]),
+        rec["ball"].copy(),
+        rec["robots"].copy(),
+        rec["necks"].copy(),
+        rec["seen"].copy(),
+        int(rec["digest"]),
     )

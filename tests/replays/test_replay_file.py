@@ -85,11 +85,11 @@ def test_not_a_replay_and_unknown_versions_are_refused(tmp_path):
         read_replay(future)
 
 
-def test_record_crc_covers_the_type_byte():
+def test_record_crc_covers_type_length_and_payload():
     rec = encode_record(REC_HEADER, b"{}")
-    kind, length = struct.unpack_from("<BI", rec)
+    _, length = struct.unpack_from("<BI", rec)
     (crc,) = struct.unpack_from("<I", rec, 5 + length)
-    assert crc == zlib.crc32(b"{}", zlib.crc32(bytes([kind])))
+    assert crc == zlib.crc32(rec[: 5 + length])
 
 
 def test_an_interrupted_match_leaves_only_a_part_file(tmp_path, monkeypatch):
