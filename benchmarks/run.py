@@ -83,6 +83,32 @@ def bench_camera() -> None:
     print(f"camera detect, all 6 robots: {t_detect / reps * 1e6:.1f} us per control period")
 
 
+def bench_replay(quick: bool) -> None:
+    """Full-match replay size, open + seek time, export frames per second."""
+    os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
+    from replays import read_replay
+    from replays.export import export_video
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "m.replay"
+        Match(MatchConfig(seed=0, half_s=120.0 if quick else 600.0)).run(path)
+        size = os.path.getsize(path) / 1e6
+        read_replay(path)  # warm the imports
+        opens = []
+        for at in (0.0, 333.3, 900.0, 1e9):
+            start = time.perf_counter()
+            replay = read_replay(path)
+            replay.frame(replay.index_at(at))
+            opens.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        n = export_video(replay, Path(tmp) / "m.mp4", 0.0, 20.0, 1.0, 25)
+        fps = n / (time.perf_counter() - start)
+    print(
+        f"replay: {size:.2f} MB for {replay.duration_s:.0f} s; open + seek {max(opens) * 1e3:.1f} ms worst"
+    )
+    print(f"replay export: {fps:.0f} video frames/s ({fps / 25:.1f}x real time at 25 fps)")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--quick", action="store_true", help="shorter match")
@@ -91,6 +117,7 @@ def main() -> None:
     bench_match(args.quick, args.repeat)
     bench_physics()
     bench_camera()
+    bench_replay(args.quick)
     try:
         from benchmarks.trees import bench_trees
     except ImportError:
