@@ -103,8 +103,9 @@ def bench_replay(quick: bool) -> None:
         start = time.perf_counter()
         n = export_video(replay, Path(tmp) / "m.mp4", 0.0, 20.0, 1.0, 25)
         fps = n / (time.perf_counter() - start)
+    worst_ms = max(opens) * 1e3
     print(
-        f"replay: {size:.2f} MB for {replay.duration_s:.0f} s; open + seek {max(opens) * 1e3:.1f} ms worst"
+        f"replay: {size:.2f} MB for {replay.duration_s:.0f} s; open + seek {worst_ms:.1f} ms worst"
     )
     print(f"replay export: {fps:.0f} video frames/s ({fps / 25:.1f}x real time at 25 fps)")
 
