@@ -4,6 +4,8 @@
 - physics step time (the pymunk space of a match)
 - camera: rays per second, numpy (all cameras at once) vs pymunk segment queries
 - tree method: fixed-order build on 1,364 x 10, propagation of 834,768 inputs
+- replays: full-match size, open + seek, video export speed
+- PettingZoo: parallel steps per second beside mpe2's simple_spread (N=6), if installed
 """
 
 from __future__ import annotations
@@ -119,11 +121,11 @@ def main() -> None:
     bench_physics()
     bench_camera()
     bench_replay(args.quick)
-    try:
-        from benchmarks.trees import bench_trees
-    except ImportError:
-        return
+    from benchmarks.env_speed import bench_env
+    from benchmarks.trees import bench_trees
+
     bench_trees()
+    bench_env()
 
 
 if __name__ == "__main__":

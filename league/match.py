@@ -19,7 +19,7 @@ import numpy as np
 from agents import Agent, Command, GameInfo, Observation, PlayerInfo, make_player, team_players
 from agents.macros import walk_for
 from league.config import MatchConfig
-from physics import Camera, Detection, World
+from physics import Camera, World, WorldState
 from referee import GameState, PlayMode, Referee, RefereeConfig, Snapshot, kickoff_poses
 from referee.events import KickOffAwarded
 from replays import Frame, ReplayWriter, state_digest
@@ -140,27 +140,53 @@ class Match:
 
     def play(self, writer: Recorder | None) -> int:
         """Play to full time, handing every frame, event and trace to `writer`."""
-        c, world = self.config, self.world
-        period = c.period_s
+        self.begin(writer)
         frames = 0
-        dt = 0.0
         while True:
-            self._referee_step(dt, writer)
-            dt = period
-            st = world.state()
-            finished = self.state.mode is PlayMode.FINISHED
-            detections = (
-                None
-                if finished
-                else self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng)
-            )
+            st, observations = self.sense()
             if writer:
-                writer.frame(self._frame(st, detections))
+                writer.frame(self.frame(st, observations is not None))
             frames += 1
-            if detections is None:
+            if observations is None:
                 return frames
-            self._act(detections, writer, st.tick)
-            world.advance(c.control_period_ticks)
+            commands = [p.act(o) for p, o in zip(self.players, observations, strict=True)]
+            if writer:
+                for name, player in zip(self.names, self.players, strict=True):
+                    trace = player.trace()
+                    if trace is not None:
+                        writer.trace(st.tick, name, trace)
+            self.command(observations, commands)
+            self.advance(writer)
+
+    # -- the loop in steps (the PettingZoo env drives these one control period at a time) --
+    def begin(self, writer: Recorder | None = None) -> None:
+        """The referee's first decision: robots and ball to their kick-off spots."""
+        self._referee_step(0.0, writer)
+
+    def sense(self) -> tuple[WorldState, list[Observation] | None]:
+        """Ground truth now and every robot's Observation (None once the match is over)."""
+        st = self.world.state()
+        if self.state.mode is PlayMode.FINISHED:
+            return st, None
+        detections = self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng)
+        infos = {t: self._game_info(t) for t in ("home", "away")}
+        odo, necks = self.world.odometry.tolist(), self.world.neck.tolist()
+        now, period = self.state.time_s, self.config.period_s
+        return st, [
+            Observation(now, detections[i], *necks[i], tuple(odo[i]), infos[team], period)
+            for i, team in enumerate(self.teams)
+        ]
+
+    def command(self, observations: list[Observation], commands: list[Command]) -> None:
+        """Every robot's command for this control period (macro actions resolved)."""
+        walks = [walk_for(c.walk, o) for c, o in zip(commands, observations, strict=True)]
+        necks = [(c.pan_rad, c.tilt_rad) for c in commands]
+        self.world.set_commands(np.array(walks, dtype=float), np.array(necks, dtype=float))
+
+    def advance(self, writer: Recorder | None = None) -> None:
+        """Physics for one control period, then the referee on the new world."""
+        self.world.advance(self.config.control_period_ticks)
+        self._referee_step(self.config.period_s, writer)
 
     def _referee_step(self, dt: float, writer: Recorder | None) -> None:
         b = self.world.ball_body.position
@@ -183,13 +209,10 @@ class Match:
                 self.world.place_robot(offset + k, x, y, a)
         self.world.place_ball(0.0, 0.0)
 
-    def _frame(self, st: Any, detections: list[tuple[Detection, ...]] | None) -> Frame:
+    def frame(self, st: WorldState, sensed: bool) -> Frame:
+        """The replay frame of `st`; `sensed`: the cameras' masks of this period are valid."""
         s = self.state
-        seen = (
-            self.camera.seen_mask
-            if detections is not None
-            else np.zeros(len(self.names), np.uint32)
-        )
+        seen = self.camera.seen_mask if sensed else np.zeros(len(self.names), np.uint32)
         return Frame(
             st.tick, s.mode.value, s.half, s.home_score, s.away_score, s.clock_s, s.time_s,
             st.ball, st.robots, st.necks, seen, state_digest(st.ball, st.robots, st.necks),
@@ -204,28 +227,6 @@ class Match:
             s.mode.value, s.half, s.score(team), s.score(opp), s.kicking_team == team,
             f.goal_colour(side), f.goal_colour(-side), False, remaining,
         )  # fmt: skip
-
-    def _act(
-        self, detections: list[tuple[Detection, ...]], writer: Recorder | None, tick: int
-    ) -> None:
-        world = self.world
-        infos = {t: self._game_info(t) for t in ("home", "away")}
-        odo, necks = world.odometry.tolist(), world.neck.tolist()
-        now, period = self.state.time_s, self.config.period_s
-        walks, targets = [], []
-        for i, player in enumerate(self.players):
-            pan, tilt = necks[i]
-            obs = Observation(
-                now, detections[i], pan, tilt, tuple(odo[i]), infos[self.teams[i]], period
-            )
-            cmd: Command = player.act(obs)
-            walks.append(walk_for(cmd.walk, obs))
-            targets.append((cmd.pan_rad, cmd.tilt_rad))
-            if writer is not None:
-                trace = player.trace()
-                if trace is not None:
-                    writer.trace(tick, self.names[i], trace)
-        world.set_commands(np.array(walks, dtype=float), np.array(targets, dtype=float))
 
 
 def run_match(config: MatchConfig, out: str | Path | None = None) -> MatchResult:
