@@ -103,7 +103,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     import time
 
-    from replays.export import ExportError, export_video, text_progress
+    from league.progress import text_progress
+    from replays.export import ExportError, export_video
 
     replay = _open(args.file)
     start = time.perf_counter()

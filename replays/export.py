@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -60,13 +59,3 @@ def export_video(
     finally:
         writer.release()
     return len(times)
-
-
-def text_progress(done: int, total: int) -> None:
-    """A one-line progress bar on stderr."""
-    if done == total or done % max(1, total // 100) == 0:
-        filled = int(30 * done / total)
-        sys.stderr.write(f"\rexport [{'#' * filled}{'.' * (30 - filled)}] {done}/{total}")
-        if done == total:
-            sys.stderr.write("\n")
-        sys.stderr.flush()

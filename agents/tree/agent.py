@@ -142,6 +142,7 @@ class TreeAgent:
             if here.sought is not None:  # a sweep ended without the landmark: not visible
                 here.dists[here.sought] = {MISSING: 1.0}
                 here.observed.add(here.sought)
+                here.sought = None
                 return self._decide(obs, {})
             nxt = self._next_landmark(here)  # step 6
             if nxt is None:

@@ -45,13 +45,14 @@ def transitions(
 def build_prediction_trees(
     data: Dataset, attributes: list[str], target: str, method: str = "fixed", ball: str = "ball"
 ) -> dict[str, Tree]:
-    """One prediction tree per attribute (the ball's from ball + action only)."""
+    """One prediction tree per attribute: a landmark's from every landmark's direction and
+    the action, the ball's from the ball and the action only (the ball moves)."""
     pairs = transitions(data, attributes, target)
     if not pairs:
         raise DatasetError(f"{data.path}: no consecutive steps to learn predictions from")
     trees = {}
     for k, attr in enumerate(attributes):
-        inputs = [ball] if attr == ball and ball in attributes else attributes
+        inputs = [ball] if attr == ball else [a for a in attributes if a != ball]
         cols = {a: [now[attributes.index(a)] for now, _ in pairs] for a in inputs}
         cols[ACTION_ATTRIBUTE] = [now[-1] for now, _ in pairs]
         labels = [nxt[k] for _, nxt in pairs]

@@ -1,0 +1,223 @@
+"""`legged paper exp1|exp2`: teaching, trees and tables (III-X), tree-agent trials (VI),
+probability pictures (Figures 10-12). Each writes DIR/report.md, DIR/results.json, PNGs."""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from agents.teacher import EXP1_ACTIONS, Teacher
+from agents.tree.agent import TreeAgent, TreeAgentConfig
+from agents.tree.data import Dataset
+from agents.tree.prediction import TreeSet
+from league.config import MatchConfig
+from league.paper import published as P
+from league.paper.report import STATS_HEADER, probability_figure, stats_rows, table
+from league.paper.session import Session, Trial
+from league.paper.teach import BALL_EXP1, STARTS_EXP1, teach
+from league.paper.trees import action_rows, dataset, tree_set
+
+TRIALS_EXP1 = {"center": 12, "left": 12, "right": 16}  # Table VI
+Progress = Callable[[int, int], None] | None
+
+
+def trees_report(data: Dataset, trees: TreeSet) -> dict[str, Any]:
+    return {
+        "data": len(data.rows),
+        "action_data": len(action_rows(data)),
+        "action_tree": trees.action.stats(),
+        "prediction_trees": {a: t.stats() for a, t in trees.predictions.items()},
+    }
+
+
+def run_trials(
+    trees: TreeSet,
+    config: MatchConfig,
+    seed: int,
+    counts: dict[str, int],
+    agent_config: TreeAgentConfig | None = None,
+    max_steps: int = 12,
+    progress: Progress = None,
+) -> dict[str, list[Trial]]:
+    """Tree-agent trials from each Experiment-1 start (robot placed by hand, ball fixed)."""
+    rng = np.random.default_rng(seed)
+    out: dict[str, list[Trial]] = {}
+    total, done = sum(counts.values()), 0
+    teacher = Teacher(EXP1_ACTIONS, 0.0, np.random.default_rng(0))
+    for start, n in counts.items():
+        out[start] = []
+        for _ in range(n):
+            session = Session(config, rng.spawn(1)[0])
+            x, y = STARTS_EXP1[start]
+            jitter = rng.normal(0.0, [0.03, 0.03, math.radians(5.0)])
+            session.place(x + jitter[0], y + jitter[1], jitter[2], *BALL_EXP1)
+            agent = TreeAgent(trees, config.field, agent_config)
+            out[start].append(session.trial(agent, start, max_steps, teacher))
+            done += 1
+            if progress:
+                progress(done, total)
+    return out
+
+
+def table_vi(trials: dict[str, list[Trial]]) -> dict[str, dict[str, Any]]:
+    rows = {}
+    for start, ts in trials.items():
+        steps = sum(t.steps for t in ts)
+        re_obs = sum(t.re_observations for t in ts)
+        rows[start] = {
+            "trials": len(ts),
+            "steps": steps,
+            "re_observations": re_obs,
+            "rate": re_obs / steps if steps else 0.0,
+            "goals": sum(t.goal for t in ts),
+        }
+    return rows
+
+
+def exp1(
+    seed: int, out_dir: Path, config: MatchConfig | None = None, progress: Progress = None
+) -> dict:
+    config = config or MatchConfig()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows = teach(1, out_dir / "exp1_data.csv", seed, config)
+    data = dataset(rows, str(out_dir / "exp1_data.csv"))
+    trees = tree_set(data, "fixed", {"experiment": 1, "seed": seed})
+    trees.save(out_dir / "exp1_trees.json")
+    trials = run_trials(trees, config, seed + 1, TRIALS_EXP1, progress=progress)
+    vi = table_vi(trials)
+    figures = []
+    for k, start in enumerate(TRIALS_EXP1):
+        first = trials[start][0]
+        name = f"figure_{10 + k}_{start}.png"
+        title = f"Experiment 1-{k + 1}: from the {start} mark"
+        probability_figure(first.decisions, list(trees.action.classes), title, out_dir / name)
+        figures.append(name)
+    results = {"exp1": {**trees_report(data, trees), "table_vi": vi, "figures": figures}}
+    (out_dir / "results.json").write_text(json.dumps(results, indent=1))
+    (out_dir / "report.md").write_text(exp1_markdown(results["exp1"], trees, seed))
+    return results
+
+
+def exp1_markdown(r: dict[str, Any], trees: TreeSet, seed: int) -> str:
+    a = r["action_tree"]
+    p = P.EXP1_ACTION_TREE
+    preds = r["prediction_trees"]
+    order_rows = [
+        [t, " ".join(trees.predictions[t].order), " ".join(P.TABLE_V.get(t, []))] for t in preds
+    ]
+    vi = r["table_vi"]
+    vi_rows = [[s, v["trials"], v["steps"], v["re_observations"], v["rate"], v["goals"],
+                *P.TABLE_VI[s]] for s, v in vi.items()]  # fmt: skip
+    return "\n\n".join(
+        [
+            f"# Experiment 1 (seed {seed})",
+            f"Teaching: {r['data']} data points from 3 starts x 5 teachings "
+            f"(paper: about {P.EXP1_DATA}).",
+            "## Action decision tree\n"
+            + table(
+                ["", "leaves", "min", "mean", "max"],
+                [
+                    ["ours", a["leaves"], a["min_depth"], a["mean_depth"], a["max_depth"]],
+                    ["paper", p["leaves"], p["min_depth"], p["mean_depth"], p["max_depth"]],
+                ],
+            ),
+            "## Table III: prediction trees\n"
+            + table(STATS_HEADER, stats_rows(preds, P.TABLE_III)),
+            "## Table IV: order of the action decision tree\n"
+            + table(
+                ["", "order"], [["ours", " ".join(a["order"])], ["paper", " ".join(P.TABLE_IV)]]
+            ),
+            "## Table V: order of the prediction trees\n"
+            + table(["tree", "ours", "paper"], order_rows),
+            "## Table VI: re-observations by the tree agent\n"
+            + table(
+                [
+                    "start",
+                    "trials",
+                    "steps",
+                    "re-obs",
+                    "rate",
+                    "goals",
+                    "paper trials",
+                    "paper steps",
+                    "paper re-obs",
+                    "paper rate",
+                ],
+                vi_rows,
+            ),
+            "## Figures 10-12\n" + "\n".join(f"![{f}]({f})" for f in r["figures"]),
+            DISCUSSION_EXP1,
+        ]
+    )
+
+
+DISCUSSION_EXP1 = """## Discussion
+Our field, gait and camera are simulated, the teacher is a scripted rule (agents/teacher.py)
+rather than a person, and the robot is placed with a few centimetres of hand-placement
+noise, so the trees differ in detail from the paper's. What should carry over, and can be
+checked above: the ball is at the root of the action tree, the target goal near it; the
+prediction trees for landmarks mostly behind the robot (SW, SE) are small; and the tree
+agent does not need to look around before every step (rate of re-observation well below 1).
+The paper's Table III counts 52 leaves for a depth-2 ball tree built from the ball (11
+values) and 3 actions, more than the 33 leaves such a tree can have; we count leaves."""
+
+
+def exp2(
+    seed: int, out_dir: Path, config: MatchConfig | None = None, progress: Progress = None
+) -> dict:
+    config = config or MatchConfig()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows = teach(2, out_dir / "exp2_data.csv", seed, config, progress)
+    data = dataset(rows, str(out_dir / "exp2_data.csv"))
+    trees = tree_set(data, "fixed", {"experiment": 2, "seed": seed})
+    trees.save(out_dir / "exp2_trees.json")
+    results = {"exp2": trees_report(data, trees)}
+    (out_dir / "results.json").write_text(json.dumps(results, indent=1))
+    (out_dir / "report.md").write_text(exp2_markdown(results["exp2"], trees, seed))
+    return results
+
+
+def exp2_markdown(r: dict[str, Any], trees: TreeSet, seed: int) -> str:
+    a, p = r["action_tree"], P.TABLE_VII
+    preds = r["prediction_trees"]
+    order_rows = [
+        [t, " ".join(trees.predictions[t].order), " ".join(P.TABLE_X.get(t, []))] for t in preds
+    ]
+    return "\n\n".join(
+        [
+            f"# Experiment 2 (seed {seed})",
+            f"Teaching: {r['data']} data points, {r['action_data']} kept for the action tree after "
+            f"dropping the trainer's marked mistakes "
+            f"(paper: {P.EXP2_DATA} and {P.EXP2_ACTION_DATA}).",
+            "## Table VII: action decision tree\n"
+            + table(
+                ["", "leaves", "min", "mean", "max"],
+                [
+                    ["ours", a["leaves"], a["min_depth"], a["mean_depth"], a["max_depth"]],
+                    ["paper", p["leaves"], p["min_depth"], p["mean_depth"], p["max_depth"]],
+                ],
+            ),
+            "## Table VIII: prediction trees\n"
+            + table(STATS_HEADER, stats_rows(preds, P.TABLE_VIII)),
+            "## Table IX: order of the action decision tree\n"
+            + table(
+                ["", "order"], [["ours", " ".join(a["order"])], ["paper", " ".join(P.TABLE_IX)]]
+            ),
+            "## Table X: order of the prediction trees\n"
+            + table(["tree", "ours", "paper"], order_rows),
+            DISCUSSION_EXP2,
+        ]
+    )
+
+
+DISCUSSION_EXP2 = """## Discussion
+Placements cover the whole field at random, with six actions; the trainer's mistakes are
+made at the rate that reproduces the paper's 856 of 1,364 data. The paper reports that with
+more data the prediction trees put the predicted landmark itself first (Table X); check the
+first column above. The paper's Table VIII gives 403 leaves for the ball tree, which with
+11 ball values and 6 actions can have at most 66 leaves; we count leaves."""
