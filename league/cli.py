@@ -65,11 +65,13 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="legged", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
     _match_parser(sub)
+    from league.cli_paper import add_paper_parsers
     from league.cli_replay import add_replay_parser
     from league.cli_tree import add_tree_parser
 
     add_tree_parser(sub)
     add_replay_parser(sub)
+    add_paper_parsers(sub)
     return parser
 
 

@@ -221,3 +221,77 @@ made at the rate that reproduces the paper's 856 of 1,364 data. The paper report
 more data the prediction trees put the predicted landmark itself first (Table X); check the
 first column above. The paper's Table VIII gives 403 leaves for the ball tree, which with
 11 ball values and 6 actions can have at most 66 leaves; we count leaves."""
+
+
+def sweep(
+    seed: int, out_dir: Path, trees_path: Path | None = None, config: MatchConfig | None = None,
+    progress: Progress = None,
+) -> dict:  # fmt: skip
+    """Section 5 on the Experiment-2 trees (given, found in DIR, or taught now)."""
+    from league.paper.report import bar_figure
+    from league.paper.sweep import run_sweep
+
+    config = config or MatchConfig()
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = trees_path or out_dir / "exp2_trees.json"
+    if not path.exists():
+        exp2(seed, out_dir, config, progress)
+    trees = TreeSet.load(path)
+    result = run_sweep(trees, config, progress)
+    figures = {
+        "figure_14.png": bar_figure(
+            result["landmarks_needed"],
+            "Figure 14: landmarks needed (ball included)",
+            "share of decided observations",
+            out_dir / "figure_14.png",
+        ),
+        "figure_15.png": bar_figure(
+            result["prediction_success"],
+            "Figure 15: prediction success by tree",
+            "success rate",
+            out_dir / "figure_15.png",
+        ),
+    }
+    results = {"sweep": result, "trees": str(path)}
+    (out_dir / "results.json").write_text(json.dumps(results, indent=1))
+    (out_dir / "report.md").write_text(sweep_markdown(result, path, list(figures)))
+    return results
+
+
+def sweep_markdown(r: dict[str, Any], trees: Path, figures: list[str]) -> str:
+    paper_cov = P.SWEEP_DECIDED / P.SWEEP_OBSERVATIONS
+    return "\n\n".join(
+        [
+            "# Section 5: the sweep of simulated observations",
+            f"Trees: `{trees}` (Experiment 2).",
+            table(
+                ["", "observations", "reached a leaf", "coverage"],
+                [
+                    ["ours", r["observations"], r["decided"], r["coverage"]],
+                    ["paper", P.SWEEP_OBSERVATIONS, P.SWEEP_DECIDED, paper_cov],
+                ],
+            ),
+            f"Of these, {r['decided_above_threshold']:,} also give one action more than 0.60. "
+            f"Where a leaf is reached, its most probable action agrees with the trainer's order "
+            f"in {r['teacher_agreement']:.0%} of the observations.",
+            "## Figure 14: landmarks needed (ball included)\n"
+            + table(["landmarks", "share"], [[k, v] for k, v in r["landmarks_needed"].items()]),
+            "## Figure 15: prediction success\n"
+            + table(["tree", "success"], [[k, v] for k, v in r["prediction_success"].items()]),
+            "\n".join(f"![{f}]({f})" for f in figures),
+            DISCUSSION_SWEEP,
+        ]
+    )
+
+
+DISCUSSION_SWEEP = """## Discussion
+The grid is derived so the count equals the paper's: 17 x 11 = 187 points 150 mm apart in
+the central 2400 x 1500 mm, 24 headings 15 degrees apart, robot and ball never at the same
+point: 187 x 186 x 24 = 834,768. (Figure 13's caption says 12 postures; only 24 gives the
+paper's count.) Our coverage is higher than the paper's 39 %: our teaching data come from
+the same simulated camera as the sweep (same ranges, no lighting changes), while the
+paper taught a real robot and simulated the sweep, so its sweep observations were further
+from its data. Prediction success is measured by applying the trainer's action
+kinematically (no physics, the ball still) and comparing the tree's most probable
+direction with the direction seen from the new pose; an observation that falls off a
+prediction tree counts as a failure. Differences are reported, not tuned away."""
