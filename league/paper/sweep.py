@@ -66,6 +66,38 @@ class Grid:
         return self.x.size
 
 
+def sight_lines(
+    config: MatchConfig,
+    x: np.ndarray,
+    y: np.ndarray,
+    heading: np.ndarray,
+    ball_x: np.ndarray,
+    ball_y: np.ndarray,
+) -> dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Per attribute: body-relative bearing (deg), visible (within +-90 deg and in range),
+    and depression below the horizontal (deg), seen from each pose's camera."""
+    f, cam = config.field, config.camera
+    nose = config.robot.nose_offset_m
+    cx, cy = x + nose * np.cos(heading), y + nose * np.sin(heading)
+    names = team_landmarks(f, TARGET)
+    where = {names[lm.name]: lm for lm in f.landmarks()}
+    out = {}
+    for attr in ATTRIBUTES:
+        if attr == "ball":
+            tx, ty, reach, z = ball_x, ball_y, cam.range_ball_m, config.ball.radius_m
+        else:
+            lm = where[attr]
+            tx, ty, z = lm.x_m, lm.y_m, lm.height_m / 2
+            reach = cam.range_goal_m if lm.kind == "goal" else cam.range_pole_m
+        dist = np.hypot(tx - cx, ty - cy)
+        bearing = np.degrees(
+            np.remainder(np.arctan2(ty - cy, tx - cx) - heading + np.pi, 2 * np.pi) - np.pi
+        )
+        visible = (np.abs(bearing) <= 90.0) & (dist <= reach)
+        out[attr] = (bearing, visible, np.degrees(np.arctan2(cam.height_m - z, dist)))
+    return out
+
+
 def direction_codes(
     config: MatchConfig,
     x: np.ndarray,
@@ -75,32 +107,26 @@ def direction_codes(
     ball_y: np.ndarray,
 ) -> np.ndarray:
     """(N, 9) indices into values_of(attr) for ATTRIBUTES, seen from each pose."""
-    f, cam = config.field, config.camera
-    nose = config.robot.nose_offset_m
-    cx, cy = x + nose * np.cos(heading), y + nose * np.sin(heading)
-    names = team_landmarks(f, TARGET)
-    where = {names[lm.name]: lm for lm in f.landmarks()}
+    lines = sight_lines(config, x, y, heading, ball_x, ball_y)
     out = np.empty((x.size, len(ATTRIBUTES)), dtype=np.int16)
     for k, attr in enumerate(ATTRIBUTES):
-        if attr == "ball":
-            tx, ty, reach = ball_x, ball_y, cam.range_ball_m
-        else:
-            lm = where[attr]
-            tx, ty = lm.x_m, lm.y_m
-            reach = cam.range_goal_m if lm.kind == "goal" else cam.range_pole_m
-        dist = np.hypot(tx - cx, ty - cy)
-        bearing = np.degrees(
-            np.remainder(np.arctan2(ty - cy, tx - cx) - heading + np.pi, 2 * np.pi) - np.pi
-        )
-        visible = (np.abs(bearing) <= 90.0) & (dist <= reach)
+        bearing, visible, depression = lines[attr]
         missing = len(values_of(attr)) - 1  # "o" is last
         if attr == "ball":
             k_bin = sum((bearing <= e).astype(np.int16) for e in BALL_EDGES_DEG)
-            depression = np.degrees(np.arctan2(cam.height_m - config.ball.radius_m, dist))
             k_bin = np.where(depression > NEAR_DEPRESSION_DEG, k_bin, k_bin + 5)
         else:
             k_bin = sum((bearing <= e).astype(np.int16) for e in LANDMARK_EDGES_DEG)
         out[:, k] = np.where(visible, k_bin, missing)
+    return out
+
+
+def raw_columns(config: MatchConfig, grid: Grid) -> dict[str, np.ndarray]:
+    """The C4.5 tree's inputs: `{attr}_deg` bearings (NaN: not visible) and `ball_near`."""
+    lines = sight_lines(config, grid.x, grid.y, grid.heading, grid.ball_x, grid.ball_y)
+    out = {f"{a}_deg": np.where(v, b, np.nan) for a, (b, v, _) in lines.items()}
+    _b, v, depression = lines["ball"]
+    out["ball_near"] = np.where(v, (depression > NEAR_DEPRESSION_DEG).astype(float), np.nan)
     return out
 
 
