@@ -121,8 +121,12 @@ def compare(seed: int, out_dir: Path, config: MatchConfig | None = None, per_sta
     agents_part = compare_agents(exp1_trees, config, seed + 1, per_start, progress)
     results = {"compare": {"trees": trees_part, "agents": agents_part}}
     (out_dir / "results.json").write_text(json.dumps(results, indent=1))
-    bar_figure({k.replace("@left_to_right", ""): v["pan_s_per_decision"] for k, v in agents_part.items()},
-               "observation time per decision", "seconds", out_dir / "observation_time.png")  # fmt: skip
+    pan_time = {
+        k.replace("@left_to_right", ""): v["pan_s_per_decision"] for k, v in agents_part.items()
+    }
+    bar_figure(
+        pan_time, "observation time per decision", "seconds", out_dir / "observation_time.png"
+    )
     (out_dir / "report.md").write_text(markdown(trees_part, agents_part, seed, per_start))
     return results
 
@@ -130,8 +134,15 @@ def compare(seed: int, out_dir: Path, config: MatchConfig | None = None, per_sta
 def markdown(trees: dict, agents: dict, seed: int, per_start: int) -> str:
     tree_rows = [[m, v["leaves"], v["coverage"], v["agreement"], v["landmarks_needed_mean"]]
                  for m, v in trees.items()]  # fmt: skip
-    agent_rows = [[k, v["decisions"], v["pan_s_per_decision"], v["re_observation_rate"], v["agreement"],
-                   v["goals"], v["time_to_goal_s"]] for k, v in agents.items()]  # fmt: skip
+    keys = (
+        "decisions",
+        "pan_s_per_decision",
+        "re_observation_rate",
+        "agreement",
+        "goals",
+        "time_to_goal_s",
+    )
+    agent_rows = [[k, *(v[key] for key in keys)] for k, v in agents.items()]
     return "\n\n".join(
         [
             f"# Beyond the paper (seed {seed})",
