@@ -4,6 +4,7 @@
 - physics step time (the pymunk space of a match)
 - camera: rays per second, numpy (all cameras at once) vs pymunk segment queries
 - tree method: fixed-order build on 1,364 x 10, propagation of 834,768 inputs
+- the paper's section 5 sweep (834,768 simulated observations)
 - replays: full-match size, open + seek, video export speed
 - PettingZoo: parallel steps per second beside mpe2's simple_spread (N=6), if installed
 """
@@ -122,9 +123,10 @@ def main() -> None:
     bench_camera()
     bench_replay(args.quick)
     from benchmarks.env_speed import bench_env
-    from benchmarks.trees import bench_trees
+    from benchmarks.trees import bench_sweep, bench_trees
 
     bench_trees()
+    bench_sweep()
     bench_env()
 
 

@@ -65,3 +65,21 @@ def bench_trees() -> None:
         total += time.perf_counter() - start
     print(f"tree lookup, {n:,} one-hot inputs: {t_lookup:.3f} s")
     print(f"tree propagation (eq. 10), {n:,} inputs, 2 uncertain attributes each: {total:.3f} s")
+
+
+def bench_sweep() -> None:
+    """The whole section 5 sweep on Experiment-2 trees (teaching them is not timed)."""
+    from league.paper.sweep import run_sweep
+    from league.paper.teach import teach
+    from league.paper.trees import dataset, tree_set
+
+    trees = tree_set(dataset(teach(2, None, seed=0)))
+    times = []
+    for _ in range(2):
+        start = time.perf_counter()
+        result = run_sweep(trees)
+        times.append(time.perf_counter() - start)
+    print(
+        f"sweep: {result['observations']:,} observations simulated and run through 10 trees "
+        f"in {min(times):.1f} s (coverage {result['coverage']:.2f})"
+    )
