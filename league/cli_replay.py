@@ -110,7 +110,7 @@ def cmd_export(args: argparse.Namespace) -> int:
     start = time.perf_counter()
     try:
         n = export_video(
-            replay, args.out, args.from_s, args.to_s, args.speed, args.fps, text_progress
+            replay, args.out, args.from_s, args.to_s, args.speed, args.fps, text_progress("export")
         )
     except ExportError as exc:
         raise CliError(str(exc)) from None
