@@ -11,7 +11,7 @@ from collections.abc import Callable
 
 from agents.api import Agent
 from agents.percepts import Command, Observation, PlayerInfo, Walk
-from agents.scripted import Attacker, Goalie
+from agents.scripted import Attacker, Goalie, Supporter
 from physics.field import FieldSpec
 
 
@@ -37,11 +37,12 @@ class PlayerSpecError(ValueError):
 PLAYERS: dict[str, Callable[[], Agent]] = {
     "attacker": Attacker,
     "goalie": Goalie,
+    "supporter": Supporter,
     "idle": Idle,
 }
 
 TEAMS: dict[str, tuple[str, ...]] = {
-    "scripted": ("goalie", "attacker", "attacker"),
+    "scripted": ("goalie", "attacker", "supporter"),
     "idle": ("idle", "idle", "idle"),
 }
 

@@ -95,14 +95,17 @@ class Attacker:
         return None
 
     def act(self, obs: Observation) -> Command:
-        goal_name = f"goal_{obs.game.target_goal}"
-        self.memory.update(obs, ("ball", goal_name))
+        goal_name, own_name = f"goal_{obs.game.target_goal}", f"goal_{obs.game.own_goal}"
+        self.memory.update(obs, ("ball", goal_name, own_name))
         ball = self.memory.recent("ball", obs.time_s, 2.0)
         goal = self.memory.recent(goal_name, obs.time_s, 8.0)
         glance = goal is None and ball is not None and (obs.time_s % 4.0) > 3.0
         pan, tilt = look_at(None if glance else ball, obs)
         if obs.game.play_mode != "playing" or obs.game.penalised:
             return Command(Walk(), pan, tilt)
+        away = leave_own_area(self.memory.recent(own_name, obs.time_s, 3.0))
+        if away is not None:  # only the goalie may stand in the own penalty area
+            return Command(away, pan, tilt)
         if ball is None:
             lost_s = (
                 obs.time_s - self.memory.seen["ball"].time_s if "ball" in self.memory.seen else 0
@@ -126,6 +129,35 @@ class Attacker:
         bearing = math.atan2(ty, tx)
         forward = 0.15 * max(0.0, math.cos(bearing))
         return Walk(forward, 0.5 * ty if not aligned else 0.0, 2.0 * bearing)
+
+
+OWN_AREA_M = 0.65  # closer than this to the own goal's centre: leave (the area is 0.3 m deep)
+
+
+def leave_own_area(own_goal: Sighting | None) -> Walk | None:
+    """A walk away from the own goal when a field player is about to enter its area."""
+    if own_goal is None or own_goal.distance_m > OWN_AREA_M:
+        return None
+    away = math.remainder(own_goal.bearing_rad + math.pi, 2 * math.pi)  # bearing pointing away
+    return Walk(0.12 * max(0.0, math.cos(away)), 0.0, 2.0 * away)
+
+
+class Supporter(Attacker):
+    """Follows the play from behind: keeps about 0.6 m behind the ball toward the own goal,
+    out of the attacker's way and out of the own penalty area."""
+
+    role = "supporter"
+
+    @staticmethod
+    def _approach(ball: Sighting, goal: Sighting | None) -> Walk:
+        if ball.distance_m < SUPPORT_M:
+            return Walk(-0.06, 0.0, 1.5 * ball.bearing_rad)  # give the attacker room
+        bearing = ball.bearing_rad
+        forward = 0.12 * max(0.0, math.cos(bearing)) * min(1.0, (ball.distance_m - SUPPORT_M) / 0.3)
+        return Walk(forward, 0.0, 1.5 * bearing)
+
+
+SUPPORT_M = 0.6
 
 
 class Goalie:

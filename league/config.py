@@ -14,12 +14,14 @@ from typing import Any
 
 from physics import BallSpec, CameraSpec, FieldSpec, RobotSpec, SpecError
 from physics._validate import build_frozen
+from referee.state import RuleSpec
 
 SPEC_TABLES: dict[str, type] = {
     "field": FieldSpec,
     "robot": RobotSpec,
     "ball": BallSpec,
     "camera": CameraSpec,
+    "referee": RuleSpec,
 }
 
 
@@ -47,6 +49,7 @@ class MatchConfig:
     robot: RobotSpec = dataclasses.field(default_factory=RobotSpec)
     ball: BallSpec = dataclasses.field(default_factory=BallSpec)
     camera: CameraSpec = dataclasses.field(default_factory=CameraSpec)
+    referee: RuleSpec = dataclasses.field(default_factory=RuleSpec)
 
     def __post_init__(self) -> None:
         checks = [
@@ -91,7 +94,10 @@ class MatchConfig:
                 table = data.get(key, {})
                 if not isinstance(table, dict):
                     raise SpecError(f"{key}: expected a table, got {type(table).__name__}")
-                tables[key] = build_frozen(spec_cls, table, key)
+                try:
+                    tables[key] = build_frozen(spec_cls, table, key)
+                except ValueError as exc:  # a rule figure out of range
+                    raise SpecError(str(exc)) from None
             config = build_frozen(cls, flat, "", **tables)
         except SpecError as exc:
             raise ConfigError(f"{where}: {str(exc).lstrip('.')}") from None

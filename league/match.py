@@ -8,6 +8,7 @@ control period. One seed drives every random choice through separate generator s
 from __future__ import annotations
 
 import dataclasses
+import math
 import time
 from collections import Counter
 from dataclasses import dataclass, field
@@ -16,12 +17,21 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from agents import Agent, Command, GameInfo, Observation, PlayerInfo, make_player, team_players
+from agents import (
+    Agent,
+    Command,
+    GameInfo,
+    Observation,
+    PlayerInfo,
+    Walk,
+    make_player,
+    team_players,
+)
 from agents.macros import walk_for
 from league.config import MatchConfig
 from physics import Camera, World, WorldState
 from referee import GameState, PlayMode, Referee, RefereeConfig, Snapshot, kickoff_poses
-from referee.events import KickOffAwarded
+from referee.events import BallRepositioned, KickOffAwarded, PenaltyEnded, RobotPenalised
 from replays import Frame, ReplayWriter, state_digest
 
 PROGRAM_VERSION = "0.1.0"
@@ -63,6 +73,8 @@ class Recorder(Protocol):
 
     def event(self, event: dict[str, Any]) -> None: ...
 
+    def action(self, action: dict[str, Any]) -> None: ...
+
     def trace(self, tick: int, player: str, trace: dict[str, Any]) -> None: ...
 
 
@@ -87,8 +99,14 @@ class Match:
         for i, p in enumerate(self.players):
             info = PlayerInfo(self.teams[i], i % c.team_size, colours[i], self.player_specs[i])
             p.reset(PlayerInfo(info.team, info.number, info.colour, info.role, int(seeds[i])))
-        self.referee = Referee(RefereeConfig(c.half_s, c.halves, c.set_s, c.first_kickoff))
-        self.state: GameState = self.referee.initial_state()
+        timing = {
+            "half_s": c.half_s,
+            "halves": c.halves,
+            "set_s": c.set_s,
+            "first_kickoff": c.first_kickoff,
+        }
+        self.referee = Referee(RefereeConfig(**dataclasses.asdict(c.referee), **timing))
+        self.state: GameState = self.referee.initial_state(len(self.names))
         self.counts: Counter[str] = Counter()
         self.applied: list[str] = []  # names of applied referee actions, in order
 
@@ -172,14 +190,21 @@ class Match:
         infos = {t: self._game_info(t) for t in ("home", "away")}
         odo, necks = self.world.odometry.tolist(), self.world.neck.tolist()
         now, period = self.state.time_s, self.config.period_s
+        penalised = self.state.penalised
         return st, [
-            Observation(now, detections[i], *necks[i], tuple(odo[i]), infos[team], period)
+            Observation(
+                now, detections[i], *necks[i], tuple(odo[i]),
+                infos[team]._replace(penalised=True) if penalised[i] else infos[team], period,
+            )
             for i, team in enumerate(self.teams)
-        ]
+        ]  # fmt: skip
 
     def command(self, observations: list[Observation], commands: list[Command]) -> None:
         """Every robot's command for this control period (macro actions resolved)."""
-        walks = [walk_for(c.walk, o) for c, o in zip(commands, observations, strict=True)]
+        walks = [
+            Walk() if o.game.penalised else walk_for(c.walk, o)  # a penalised robot stands still
+            for c, o in zip(commands, observations, strict=True)
+        ]
         necks = [(c.pan_rad, c.tilt_rad) for c in commands]
         self.world.set_commands(np.array(walks, dtype=float), np.array(necks, dtype=float))
 
@@ -189,16 +214,45 @@ class Match:
         self._referee_step(self.config.period_s, writer)
 
     def _referee_step(self, dt: float, writer: Recorder | None) -> None:
-        b = self.world.ball_body.position
-        snap = Snapshot(self.config.field, b.x, b.y, self.config.ball.radius_m)
+        c, world = self.config, self.world
+        st = world.state()
+        snap = Snapshot(
+            c.field, float(st.ball[0]), float(st.ball[1]), c.ball.radius_m, st.robots,
+            world.robot_contacts(), c.robot.length_m,
+        )  # fmt: skip
         self.state, events, actions = self.referee.step(self.state, snap, dt)
         self.applied.extend(a.name for a in actions)
-        if any(isinstance(e, KickOffAwarded) for e in events):
-            self._place_for_kickoff()  # the referee decided; the loop does the placing
-        for e in events:
+        for e in events:  # the referee decided; the loop does the placing
+            if isinstance(e, KickOffAwarded):
+                self._place_for_kickoff()
+            elif isinstance(e, RobotPenalised):
+                x, y = self._bench(e.robot)
+                world.place_robot(e.robot, x, y, 0.0)
+            elif isinstance(e, PenaltyEnded):
+                world.place_robot(e.robot, *self._return_spot(e.robot, st))
+            elif isinstance(e, BallRepositioned):
+                world.place_ball(e.x_m, e.y_m)
             self.counts[e.kind] += 1
             if writer:
                 writer.event(e.to_dict())
+        if writer:
+            for a in actions:
+                writer.action({"time_s": self.state.time_s, **a.to_dict()})
+
+    def _bench(self, robot: int) -> tuple[float, float]:
+        """Off the field beside the side wall, one spot per robot."""
+        f = self.config.field
+        n = len(self.names)
+        x = (robot - (n - 1) / 2) * 0.4
+        return x, -(f.half_width_m + 0.35)
+
+    def _return_spot(self, robot: int, st: WorldState) -> tuple[float, float, float]:
+        """Back at the side line in the own half, on the side farther from the ball."""
+        f, s = self.config.field, self.state
+        side = s.attack_side(self.teams[robot])
+        y = f.half_width_m - 0.15
+        y = -y if st.ball[1] > 0 else y
+        return -side * 0.4, y, (math.pi / 2 if y < 0 else -math.pi / 2)
 
     def _place_for_kickoff(self) -> None:
         c, s = self.config, self.state
@@ -206,7 +260,8 @@ class Match:
             poses = kickoff_poses(c.field, c.team_size, s.attack_side(team), s.kicking_team == team)
             offset = 0 if team == "home" else c.team_size
             for k, (x, y, a) in enumerate(poses):
-                self.world.place_robot(offset + k, x, y, a)
+                if not s.penalised[offset + k]:  # penalised robots stay off the field
+                    self.world.place_robot(offset + k, x, y, a)
         self.world.place_ball(0.0, 0.0)
 
     def frame(self, st: WorldState, sensed: bool) -> Frame:

@@ -51,6 +51,9 @@ class _Checker:
     def event(self, event: dict[str, Any]) -> None:
         self.events.append(event)
 
+    def action(self, action: dict[str, Any]) -> None:
+        pass
+
     def trace(self, tick: int, player: str, trace: dict[str, Any]) -> None:
         pass
 

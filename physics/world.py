@@ -18,6 +18,7 @@ Collision categories (pymunk ShapeFilter bits):
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -38,6 +39,8 @@ COLLISION_SLOP_M = 0.0005
 _BF = pymunk.batch.BodyFields
 _READ_FIELDS = _BF.BODY_ID | _BF.ANGLE | _BF.POSITION | _BF.VELOCITY | _BF.ANGULAR_VELOCITY
 _SET_FIELDS = _BF.VELOCITY | _BF.ANGULAR_VELOCITY
+_AF = pymunk.batch.ArbiterFields
+_CONTACT_FIELDS = _AF.BODY_A_ID | _AF.BODY_B_ID | _AF.TOTAL_IMPULSE
 
 
 @dataclass(frozen=True, slots=True)
@@ -108,6 +111,9 @@ class World:
         self._robot_rows: np.ndarray | None = None
         self._control_rows = np.zeros(0, dtype=np.intp)
         self._ball_row = 0
+        self._cached: WorldState | None = None
+        self._arbiter_buffer = pymunk.batch.Buffer()
+        self._robot_index: dict[int, int] | None = None
 
     # -- construction -------------------------------------------------------------
     def _static_segment(self, a: tuple[float, float], b: tuple[float, float], cat: int) -> None:
@@ -182,11 +188,13 @@ class World:
         body.velocity, body.angular_velocity = (0.0, 0.0), 0.0
         self._controls[i].velocity, self._controls[i].angular_velocity = (0.0, 0.0), 0.0
         self.space.reindex_shapes_for_body(body)
+        self._cached = None
 
     def place_ball(self, x_m: float, y_m: float) -> None:
         body = self.ball_body
         body.position, body.velocity, body.angular_velocity = (x_m, y_m), (0.0, 0.0), 0.0
         self.space.reindex_shapes_for_body(body)
+        self._cached = None
 
     def set_walk(self, i: int, forward_mps: float, left_mps: float, turn_radps: float) -> None:
         """Request a body-frame walk; values beyond the robot's top speeds are clipped."""
@@ -234,6 +242,7 @@ class World:
         pymunk.batch.set_space_bodies(self.space, _SET_FIELDS, out)
         self._integrate_odometry(cmd * period_s * (1.0 + self._odo_scale * noise[:, 6:9]))
         self._move_necks(period_s)
+        self._cached = None
         step, dt = self._step, self.dt_s
         for _ in range(ticks):
             step(dt)
@@ -267,12 +276,34 @@ class World:
             self._control_rows = np.array([where[b.id] for b in self._controls], dtype=np.intp)
         return rows
 
+    def robot_contacts(self) -> tuple[tuple[int, int, float], ...]:
+        """(i, j, |impulse| N s) for each pair of robot bodies touching in the last step."""
+        buf = self._arbiter_buffer
+        buf.clear()
+        pymunk.batch.get_space_arbiters(self.space, _CONTACT_FIELDS, buf)
+        ids = np.frombuffer(buf.int_buf(), dtype=np.int64).reshape(-1, 2)
+        if not ids.size:
+            return ()
+        if self._robot_index is None:
+            self._robot_index = {b.id: k for k, b in enumerate(self.robot_bodies)}
+        robot_of = self._robot_index
+        impulses = np.frombuffer(buf.float_buf()).reshape(-1, 2)
+        out = []
+        for k, (a, b) in enumerate(ids.tolist()):  # a handful of arbiters per step
+            if a in robot_of and b in robot_of:
+                i, j = sorted((robot_of[a], robot_of[b]))
+                out.append((i, j, math.hypot(*impulses[k].tolist())))
+        return tuple(out)
+
     def state(self) -> WorldState:
-        """A copy of the ground truth now."""
+        """The ground truth now (cached until the world next changes; do not modify)."""
+        if self._cached is not None:
+            return self._cached
         rows = self._read_bodies()
         ball = rows[self._ball_row, 1:5].copy()
         robots = rows[self._robot_rows][:, [1, 2, 0, 3, 4, 5]]
-        return WorldState(self.tick, ball, robots, self.neck.copy())
+        self._cached = WorldState(self.tick, ball, robots, self.neck.copy())
+        return self._cached
 
 
 def _direct_stepper(space: pymunk.Space) -> Callable[[float], None]:

@@ -5,7 +5,7 @@ from referee.events import Event
 from referee.kickoff import kickoff_poses
 from referee.referee import Referee
 from referee.snapshot import Snapshot
-from referee.state import GameState, PlayMode, RefereeConfig
+from referee.state import GameState, PlayMode, RefereeConfig, RuleSpec
 
 __all__ = [
     "Action",
@@ -15,6 +15,7 @@ __all__ = [
     "PlayMode",
     "Referee",
     "RefereeConfig",
+    "RuleSpec",
     "Snapshot",
     "kickoff_poses",
 ]

@@ -46,3 +46,27 @@ class FullTimeReached(Event):
     kind: ClassVar[str] = "full_time"
     home_score: int
     away_score: int
+
+
+@dataclass(frozen=True, slots=True)
+class RobotPenalised(Event):
+    kind: ClassVar[str] = "penalty"
+    robot: int
+    team: str
+    reason: str  # "pushing", "charging_goalie", "illegal_defender"
+    seconds: float
+
+
+@dataclass(frozen=True, slots=True)
+class PenaltyEnded(Event):
+    kind: ClassVar[str] = "penalty_over"
+    robot: int
+    team: str
+
+
+@dataclass(frozen=True, slots=True)
+class BallRepositioned(Event):
+    kind: ClassVar[str] = "ball_repositioned"
+    x_m: float
+    y_m: float
+    reason: str  # "stuck" or "out"

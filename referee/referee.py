@@ -11,17 +11,28 @@ import dataclasses
 
 from referee.actions import Action
 from referee.events import Event
-from referee.rules import clock, goal
+from referee.rules import ball_out, ball_stuck, clock, goal, illegal_defender, penalty_time, pushing
 from referee.snapshot import Snapshot
 from referee.state import GameState, PlayMode, RefereeConfig
+
+TRACKERS = (ball_stuck, pushing, illegal_defender, penalty_time)
+RULES = (ball_out, ball_stuck, pushing, illegal_defender, penalty_time)
 
 
 class Referee:
     def __init__(self, config: RefereeConfig | None = None) -> None:
         self.config = config or RefereeConfig()
 
-    def initial_state(self) -> GameState:
-        return GameState(kicking_team=self.config.first_kickoff)
+    def initial_state(self, robots: int = 0) -> GameState:
+        """The state before kick-off for `robots` robots (two teams of robots // 2)."""
+        zeros = tuple(0.0 for _ in range(robots))
+        return GameState(
+            kicking_team=self.config.first_kickoff,
+            penalised=tuple(False for _ in range(robots)),
+            penalty_s=zeros,
+            push_s=zeros,
+            defend_s=zeros,
+        )
 
     def step(
         self, state: GameState, snap: Snapshot, dt_s: float
@@ -34,7 +45,13 @@ class Referee:
             mode_s=state.mode_s + dt_s,
             clock_s=state.clock_s + (dt_s if running else 0.0),
         )
+        updates: dict = {}
+        for rule in TRACKERS:  # each tracker owns its own fields, so their order is moot
+            updates.update(rule.track(state, snap, dt_s, self.config))
+        state = dataclasses.replace(state, **updates)
         proposed = [*goal.propose(state, snap), *clock.propose(state, snap, self.config)]
+        for rule in RULES:
+            proposed.extend(rule.propose(state, snap, self.config))
         proposed.sort(key=lambda a: (a.priority, a.name))
         events: list[Event] = []
         applied: list[Action] = []

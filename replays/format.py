@@ -16,8 +16,8 @@ import numpy as np
 
 MAGIC = b"LEGGEDRP"
 FORMAT_VERSION = 1
-REC_HEADER, REC_FRAME, REC_EVENT, REC_TRACE, REC_END = 1, 2, 3, 4, 5
-RECORD_NAMES = {1: "header", 2: "frame", 3: "event", 4: "trace", 5: "end"}
+REC_HEADER, REC_FRAME, REC_EVENT, REC_TRACE, REC_END, REC_ACTION = 1, 2, 3, 4, 5, 6
+RECORD_NAMES = {1: "header", 2: "frame", 3: "event", 4: "trace", 5: "end", 6: "action"}
 _REC = struct.Struct("<BI")
 _CRC = struct.Struct("<I")
 PLAY_MODES = ("initial", "ready", "set", "playing", "finished")

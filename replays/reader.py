@@ -21,6 +21,7 @@ from replays.format import (
     FORMAT_VERSION,
     MAGIC,
     PLAY_MODES,
+    REC_ACTION,
     REC_END,
     REC_EVENT,
     REC_FRAME,
@@ -44,6 +45,7 @@ class Replay:
     table: np.ndarray  # structured array, one row per frame (replays.format.frame_dtype)
     events: list[dict[str, Any]] = field(default_factory=list)
     traces: list[dict[str, Any]] = field(default_factory=list)
+    actions: list[dict[str, Any]] = field(default_factory=list)
     end: dict[str, Any] | None = None
     truncated: bool = False
     problem: str | None = None  # why reading stopped early, if it did
@@ -126,13 +128,15 @@ def read_replay(path: str | Path) -> Replay:
             f"{path} at byte {at}: frame of {lengths[wrong[0]]} bytes, expected {size}"
         )
     frame_starts = starts_all[is_frame]
-    events, traces, end = [], [], None
+    events, traces, actions, end = [], [], [], None
     for k in np.flatnonzero(~is_frame)[1:].tolist():  # the header is record 0
         rec = records[k]
         if rec[0] == REC_EVENT:
             events.append(_load_json(data, rec, path))
         elif rec[0] == REC_TRACE:
             traces.append(_load_json(data, rec, path))
+        elif rec[0] == REC_ACTION:
+            actions.append(_load_json(data, rec, path))
         elif rec[0] == REC_END:
             end = _load_json(data, rec, path)
     buf = np.frombuffer(data, dtype=np.uint8)
@@ -144,7 +148,7 @@ def read_replay(path: str | Path) -> Replay:
     bad = np.flatnonzero(table["mode"] >= len(PLAY_MODES))
     if bad.size:
         raise ReplayError(f"{path}: frame {int(bad[0])} has an unknown play mode code")
-    replay = Replay(path, header, table, events, traces, end, end is None, problem)
+    replay = Replay(path, header, table, events, traces, actions, end, end is None, problem)
     if replay.truncated and replay.problem is None:
         replay.problem = "no end marker: the match was interrupted while writing"
     return replay

@@ -11,6 +11,7 @@ from typing import Any
 from replays.format import (
     FORMAT_VERSION,
     MAGIC,
+    REC_ACTION,
     REC_END,
     REC_EVENT,
     REC_FRAME,
@@ -47,6 +48,10 @@ class ReplayWriter:
     def event(self, event: dict[str, Any]) -> None:
         self._write(REC_EVENT, _json(event))
         self.events += 1
+
+    def action(self, action: dict[str, Any]) -> None:
+        """A referee decision (imperative name, its fields, the match time)."""
+        self._write(REC_ACTION, _json(action))
 
     def trace(self, tick: int, player: str, trace: dict[str, Any]) -> None:
         self._write(REC_TRACE, _json({"tick": tick, "player": player, "trace": trace}))

@@ -26,7 +26,9 @@ def check_frames(frames) -> None:
             f"ball escaped at tick {f.tick}: {x, y}"
         )
         pos = f.robots[:, :2].astype(float)
-        assert np.all(np.abs(pos[:, 1]) <= hw - ROBOT.width_m / 2 + slack), f"tick {f.tick}"
+        on_field = np.abs(pos[:, 1]) <= hw - ROBOT.width_m / 2 + slack
+        benched = np.abs(pos[:, 1]) >= hw + 0.2  # penalised robots wait beside the side wall
+        assert np.all(on_field | benched), f"a robot inside a wall at tick {f.tick}"
         assert np.all(np.abs(pos[:, 0]) <= hl + gd), f"tick {f.tick}"
         for a, b in itertools.combinations(range(len(pos)), 2):
             gap = np.hypot(*(pos[a] - pos[b]))
@@ -48,6 +50,25 @@ def test_ball_stays_in_and_robots_never_pass_through_each_other(tmp_path, seed):
     for i, kind in enumerate(kinds):
         if kind == "goal":
             assert kinds[i + 1] == "kick_off"  # every goal is followed by a kick-off
+    assert kinds.count("half_time") == 1 and kinds.count("full_time") == 1
+    check_penalties(replay)
+
+
+def check_penalties(replay) -> None:
+    """A penalised robot is off the field for its whole time, then comes back."""
+    times, frames = replay.times, replay.table
+    hw = FIELD.half_width_m
+    for e in replay.events:
+        if e["kind"] != "penalty":
+            continue
+        over = [o for o in replay.events if o["kind"] == "penalty_over" and o["robot"] == e["robot"]
+                and o["time_s"] > e["time_s"]]  # fmt: skip
+        end = over[0]["time_s"] if over else replay.duration_s
+        if over:
+            assert end - e["time_s"] >= e["seconds"] - 1e-6
+        inside = (times > e["time_s"] + 1e-6) & (times < end - 1e-6)
+        ys = frames["robots"][inside, e["robot"], 1]
+        assert np.all(np.abs(ys) > hw), f"robot {e['robot']} back on the field during its penalty"
 
 
 @pytest.mark.slow

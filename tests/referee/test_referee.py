@@ -4,23 +4,37 @@ from __future__ import annotations
 
 import dataclasses
 
+import numpy as np
 import pytest
 
 from physics import FieldSpec
-from referee import GameState, PlayMode, Referee, RefereeConfig, Snapshot, kickoff_poses
+from referee import PlayMode, Referee, RefereeConfig, Snapshot, kickoff_poses
 
 FIELD = FieldSpec()
 CONFIG = RefereeConfig(half_s=600.0, set_s=2.0)
-PLAYING = GameState(mode=PlayMode.PLAYING, clock_s=100.0, time_s=110.0, mode_s=50.0)
+START = Referee(CONFIG).initial_state(6)
+PLAYING = dataclasses.replace(
+    START,
+    mode=PlayMode.PLAYING,
+    clock_s=100.0,
+    time_s=110.0,
+    mode_s=50.0,
+    ball_anchor=(0.0, 0.0, 105.0),
+)
+# robots well apart, in their own halves, outside the penalty areas
+SPREAD = np.array(
+    [[-1.3, 0.0, 0, 0, 0, 0], [-0.5, 0.5, 0, 0, 0, 0], [-0.5, -0.5, 0, 0, 0, 0],
+     [1.3, 0.0, np.pi, 0, 0, 0], [0.5, 0.5, np.pi, 0, 0, 0], [0.5, -0.5, np.pi, 0, 0, 0]]
+)  # fmt: skip
 
 
-def snap(x: float = 0.0, y: float = 0.0) -> Snapshot:
-    return Snapshot(FIELD, x, y, 0.04)
+def snap(x: float = 0.0, y: float = 0.0, robots: np.ndarray = SPREAD, contacts=()) -> Snapshot:
+    return Snapshot(FIELD, x, y, 0.04, robots, tuple(contacts))
 
 
 CASES = [
     # name, state, ball, dt, expected changes, expected event kinds
-    ("start places for kick-off", GameState(), (0, 0), 0.0,
+    ("start places for kick-off", START, (0, 0), 0.0,
      {"mode": PlayMode.SET, "kicking_team": "home"}, ["kick_off"]),
     ("set waits", dataclasses.replace(PLAYING, mode=PlayMode.SET, mode_s=0.5), (0, 0), 0.1,
      {"mode": PlayMode.SET}, []),
@@ -33,7 +47,8 @@ CASES = [
     ("after ends change home scores at -x", dataclasses.replace(PLAYING, half=2, home_side=-1),
      (-1.5, 0.0), 0.1, {"home_score": 1, "kicking_team": "away"}, ["goal", "kick_off"]),
     ("ball on the line is no goal", PLAYING, (1.41, 0.0), 0.1, {"home_score": 0}, []),
-    ("ball beside the mouth is no goal", PLAYING, (1.45, 0.35), 0.1, {"home_score": 0}, []),
+    ("ball beside the mouth is no goal but out", PLAYING, (1.45, 0.35), 0.1, {"home_score": 0},
+     ["ball_repositioned"]),
     ("no goal outside playing", dataclasses.replace(PLAYING, mode=PlayMode.SET, mode_s=0.0),
      (1.5, 0), 0.1,
      {"home_score": 0}, []),

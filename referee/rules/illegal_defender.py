@@ -1,0 +1,41 @@
+"""Illegal defender: a field player (not the goalie) standing in its own penalty area for
+more than `defender_grace_s` is penalised (only the goalie may defend there)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from referee.actions import Action, PenaliseRobot
+from referee.geometry import in_penalty_area
+from referee.snapshot import Snapshot
+from referee.state import TIME_EPS_S, GameState, PlayMode, RefereeConfig
+
+
+def _defending(state: GameState, snap: Snapshot) -> set[int]:
+    out = set()
+    for k in range(len(state.penalised)):
+        if state.penalised[k] or state.number_of(k) == 0:
+            continue
+        own_goal = -state.attack_side(state.team_of(k))
+        if in_penalty_area(snap.field, snap.robots[k, 0], snap.robots[k, 1], own_goal):
+            out.add(k)
+    return out
+
+
+def track(state: GameState, snap: Snapshot, dt_s: float, config: RefereeConfig) -> dict[str, Any]:
+    if state.mode is not PlayMode.PLAYING or not state.defend_s:
+        return {}
+    inside = _defending(state, snap)
+    return {
+        "defend_s": tuple(t + dt_s if k in inside else 0.0 for k, t in enumerate(state.defend_s))
+    }
+
+
+def propose(state: GameState, snap: Snapshot, config: RefereeConfig) -> list[Action]:
+    if state.mode is not PlayMode.PLAYING:
+        return []
+    return [
+        PenaliseRobot(k, "illegal_defender")
+        for k, t in enumerate(state.defend_s)
+        if t >= config.defender_grace_s - TIME_EPS_S
+    ]
