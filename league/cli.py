@@ -24,6 +24,13 @@ def _match_parser(sub: Any) -> None:
     p.add_argument("--out", type=Path, help="replay path (default: match-SEED.replay here)")
     p.add_argument("--no-replay", action="store_true", help="do not write a replay")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object")
+    p.add_argument(
+        "--gamecontroller",
+        metavar="HOST:PORT",
+        nargs="?",
+        const="127.0.0.1:3838",
+        help="broadcast GameController packets (default 127.0.0.1:3838)",
+    )
     p.set_defaults(func=cmd_match)
 
 
@@ -38,6 +45,8 @@ def cmd_match(args: argparse.Namespace) -> int:
             overrides[key] = value
     if args.duration is not None:
         overrides["duration_s"] = args.duration
+    if args.gamecontroller:
+        overrides["gamecontroller"] = args.gamecontroller
     try:
         if args.config:
             config = MatchConfig.from_toml(args.config, overrides)

@@ -45,6 +45,7 @@ class MatchConfig:
     home_colour: str = "red"
     away_colour: str = "blue"
     first_kickoff: str = "home"
+    gamecontroller: str = ""  # "HOST:PORT" to broadcast GameController packets; "" = off
     field: FieldSpec = dataclasses.field(default_factory=FieldSpec)
     robot: RobotSpec = dataclasses.field(default_factory=RobotSpec)
     ball: BallSpec = dataclasses.field(default_factory=BallSpec)
@@ -62,6 +63,7 @@ class MatchConfig:
             ("team_size", 1 <= self.team_size <= 6, "an integer from 1 to 6"),
             ("first_kickoff", self.first_kickoff in ("home", "away"), '"home" or "away"'),
             ("away_colour", self.home_colour != self.away_colour, "a colour unlike home_colour"),
+            ("gamecontroller", _address_ok(self.gamecontroller), '"" or "HOST:PORT"'),
         ]
         for key, ok, expected in checks:
             if not ok:
@@ -114,3 +116,10 @@ class MatchConfig:
             raise ConfigError(f"{path}: not valid TOML: {exc}") from None
         data.update(overrides or {})
         return cls.from_dict(data, str(path))
+
+
+def _address_ok(address: str) -> bool:
+    if not address:
+        return True
+    host, sep, port = address.rpartition(":")
+    return bool(sep and host and port.isdigit() and 0 < int(port) < 65536)

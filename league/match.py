@@ -29,6 +29,7 @@ from agents import (
 )
 from agents.macros import walk_for
 from league.config import MatchConfig
+from league.gamecontroller import Broadcaster, Teams
 from physics import Camera, World, WorldState
 from referee import GameState, PlayMode, Referee, RefereeConfig, Snapshot, kickoff_poses
 from referee.events import BallRepositioned, KickOffAwarded, PenaltyEnded, RobotPenalised
@@ -107,6 +108,16 @@ class Match:
         }
         self.referee = Referee(RefereeConfig(**dataclasses.asdict(c.referee), **timing))
         self.state: GameState = self.referee.initial_state(len(self.names))
+        self.broadcaster = (
+            Broadcaster(
+                c.gamecontroller,
+                c.half_s,
+                c.set_s,
+                Teams(home_colour=c.home_colour, away_colour=c.away_colour),
+            )
+            if c.gamecontroller
+            else None
+        )
         self.counts: Counter[str] = Counter()
         self.applied: list[str] = []  # names of applied referee actions, in order
 
@@ -138,6 +149,9 @@ class Match:
             if writer:
                 writer.abort()
             raise
+        finally:
+            if self.broadcaster:
+                self.broadcaster.close()
         wall = time.perf_counter() - start
         s = self.state
         return MatchResult(
@@ -228,6 +242,8 @@ class Match:
             elif isinstance(e, RobotPenalised):
                 x, y = self._bench(e.robot)
                 world.place_robot(e.robot, x, y, 0.0)
+                if self.broadcaster:
+                    self.broadcaster.reasons[e.robot] = e.reason
             elif isinstance(e, PenaltyEnded):
                 world.place_robot(e.robot, *self._return_spot(e.robot, st))
             elif isinstance(e, BallRepositioned):
@@ -238,6 +254,8 @@ class Match:
         if writer:
             for a in actions:
                 writer.action({"time_s": self.state.time_s, **a.to_dict()})
+        if self.broadcaster:
+            self.broadcaster.update(self.state)
 
     def _bench(self, robot: int) -> tuple[float, float]:
         """Off the field beside the side wall, one spot per robot."""
