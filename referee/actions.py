@@ -21,7 +21,7 @@ from referee.events import (
     PlayStarted,
     RobotPenalised,
 )
-from referee.state import TIME_EPS_S, GameState, PlayMode, RefereeConfig, other
+from referee.state import TIME_EPS_S, GameState, PlayMode, RefereeConfig, evolve, other
 
 
 @dataclass(frozen=True, slots=True)
@@ -45,7 +45,7 @@ class Action:
 
 
 def _set_mode(state: GameState, mode: PlayMode, **changes: object) -> GameState:
-    return dataclasses.replace(state, mode=mode, mode_s=0.0, **changes)  # type: ignore[arg-type]
+    return evolve(state, mode=mode, mode_s=0.0, **changes)  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,7 +61,7 @@ class AwardGoal(Action):
     def execute(self, state: GameState, config: RefereeConfig) -> tuple[GameState, list[Event]]:
         home = state.home_score + (self.team == "home")
         away = state.away_score + (self.team == "away")
-        new = dataclasses.replace(state, home_score=home, away_score=away)
+        new = evolve(state, home_score=home, away_score=away)
         placed, events = PlaceForKickOff(other(self.team)).execute(new, config)
         return placed, [GoalScored(state.time_s, self.team, home, away), *events]
 
@@ -111,12 +111,8 @@ class EndHalf(Action):
     def execute(self, state: GameState, config: RefereeConfig) -> tuple[GameState, list[Event]]:
         first = config.first_kickoff
         kicker = first if (state.half + 1) % 2 == 1 else other(first)
-        new = dataclasses.replace(
-            state, half=state.half + 1, clock_s=0.0, home_side=-state.home_side
-        )
-        placed, events = PlaceForKickOff(kicker).execute(
-            dataclasses.replace(new, mode=PlayMode.READY), config
-        )
+        new = evolve(state, half=state.half + 1, clock_s=0.0, home_side=-state.home_side)
+        placed, events = PlaceForKickOff(kicker).execute(evolve(new, mode=PlayMode.READY), config)
         return placed, [HalfTimeReached(state.time_s, state.home_score, state.away_score), *events]
 
 
@@ -152,7 +148,7 @@ class PenaliseRobot(Action):
         return state.mode is PlayMode.PLAYING and not state.penalised[self.robot]
 
     def execute(self, state: GameState, config: RefereeConfig) -> tuple[GameState, list[Event]]:
-        new = dataclasses.replace(
+        new = evolve(
             state,
             penalised=_set_robot(state.penalised, self.robot, True),
             penalty_s=_set_robot(state.penalty_s, self.robot, config.penalty_s),
@@ -176,7 +172,7 @@ class ReleaseRobot(Action):
         return state.penalised[self.robot] and state.penalty_s[self.robot] <= TIME_EPS_S
 
     def execute(self, state: GameState, config: RefereeConfig) -> tuple[GameState, list[Event]]:
-        new = dataclasses.replace(state, penalised=_set_robot(state.penalised, self.robot, False))
+        new = evolve(state, penalised=_set_robot(state.penalised, self.robot, False))
         return new, [PenaltyEnded(state.time_s, self.robot, state.team_of(self.robot))]
 
 
@@ -193,5 +189,5 @@ class RepositionBall(Action):
         return state.mode is PlayMode.PLAYING
 
     def execute(self, state: GameState, config: RefereeConfig) -> tuple[GameState, list[Event]]:
-        new = dataclasses.replace(state, ball_anchor=(self.x_m, self.y_m, state.time_s))
+        new = evolve(state, ball_anchor=(self.x_m, self.y_m, state.time_s))
         return new, [BallRepositioned(state.time_s, self.x_m, self.y_m, self.reason)]

@@ -7,13 +7,11 @@ checked for legality against the state so far, so the order the rules run in nev
 
 from __future__ import annotations
 
-import dataclasses
-
 from referee.actions import Action
 from referee.events import Event
 from referee.rules import ball_out, ball_stuck, clock, goal, illegal_defender, penalty_time, pushing
 from referee.snapshot import Snapshot
-from referee.state import GameState, PlayMode, RefereeConfig
+from referee.state import GameState, PlayMode, RefereeConfig, evolve
 
 TRACKERS = (ball_stuck, pushing, illegal_defender, penalty_time)
 RULES = (ball_out, ball_stuck, pushing, illegal_defender, penalty_time)
@@ -39,7 +37,7 @@ class Referee:
     ) -> tuple[GameState, list[Event], list[Action]]:
         """Advance game time by dt_s, then apply what the rules propose."""
         running = state.mode is PlayMode.PLAYING
-        state = dataclasses.replace(
+        timed = evolve(
             state,
             time_s=state.time_s + dt_s,
             mode_s=state.mode_s + dt_s,
@@ -47,8 +45,8 @@ class Referee:
         )
         updates: dict = {}
         for rule in TRACKERS:  # each tracker owns its own fields, so their order is moot
-            updates.update(rule.track(state, snap, dt_s, self.config))
-        state = dataclasses.replace(state, **updates)
+            updates.update(rule.track(timed, snap, dt_s, self.config))
+        state = evolve(timed, **updates) if updates else timed
         proposed = [*goal.propose(state, snap), *clock.propose(state, snap, self.config)]
         for rule in RULES:
             proposed.extend(rule.propose(state, snap, self.config))

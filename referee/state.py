@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from dataclasses import dataclass
+from typing import Any
 
 
 class PlayMode(enum.Enum):
@@ -98,3 +100,15 @@ class GameState:
     def attack_side(self, team: str) -> int:
         """+1 when `team` attacks the +x goal now."""
         return self.home_side if team == "home" else -self.home_side
+
+
+_STATE_FIELDS = tuple(f.name for f in dataclasses.fields(GameState))
+
+
+def evolve(state: GameState, **changes: Any) -> GameState:
+    """`dataclasses.replace` for GameState, several times faster (the referee runs ten
+    times a second of game time, thousands of times a match)."""
+    new = object.__new__(GameState)
+    for name in _STATE_FIELDS:
+        object.__setattr__(new, name, changes[name] if name in changes else getattr(state, name))
+    return new

@@ -55,6 +55,8 @@ def track(state: GameState, snap: Snapshot, dt_s: float, config: RefereeConfig) 
     if state.mode is not PlayMode.PLAYING or not state.push_s:
         return {}
     pushing, _ = _pushes(state, snap, config)
+    if not pushing and not any(state.push_s):
+        return {}  # nothing to count and nothing to reset
     return {"push_s": tuple(t + dt_s if k in pushing else 0.0 for k, t in enumerate(state.push_s))}
 
 
