@@ -165,9 +165,9 @@ class LocalisingAgent(_SweepThenAct):
                 dx_n = dx + self.rng.normal(0, 0.02 + 0.1 * abs(dx), n)
                 dy_n = dy + self.rng.normal(0, 0.02 + 0.1 * abs(dy), n)
                 da_n = da + self.rng.normal(0, 0.02 + 0.1 * abs(da), n)
-                c, s = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
-                self.p[:, 0] += c * dx_n - s * dy_n
-                self.p[:, 1] += s * dx_n + c * dy_n
+                cos, sin = np.cos(self.p[:, 2]), np.sin(self.p[:, 2])
+                self.p[:, 0] += cos * dx_n - sin * dy_n
+                self.p[:, 1] += sin * dx_n + cos * dy_n
                 self.p[:, 2] += da_n
         self._odo = odo
 

@@ -222,7 +222,7 @@ class LeggedParallelEnv(ParallelEnv):
     def _encode(self, agent: str) -> np.ndarray:
         space = self._obs_spaces[agent]
         if self._observations is None:  # after full time: a zero observation in the space
-            return np.zeros(space.shape, dtype=space.dtype)
+            return np.zeros(space.shape or (), dtype=space.dtype or np.float32)
         obs = self._observations[self._index[agent]]
         names = team_landmarks(self.config.field, obs.game.target_goal)
         if self.observation_kind == "quantised":
@@ -232,6 +232,7 @@ class LeggedParallelEnv(ParallelEnv):
                 for a in ATTRIBUTES
             ]
             return np.array([*codes, PLAY_MODES.index(obs.game.play_mode)], dtype=space.dtype)
+        assert isinstance(space, spaces.Box)
         return self._encode_senses(agent, obs, names, space)
 
     def _encode_senses(

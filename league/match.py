@@ -100,13 +100,14 @@ class Match:
         for i, p in enumerate(self.players):
             info = PlayerInfo(self.teams[i], i % c.team_size, colours[i], self.player_specs[i])
             p.reset(PlayerInfo(info.team, info.number, info.colour, info.role, int(seeds[i])))
-        timing = {
+        timing: dict[str, Any] = {
             "half_s": c.half_s,
             "halves": c.halves,
             "set_s": c.set_s,
             "first_kickoff": c.first_kickoff,
         }
-        self.referee = Referee(RefereeConfig(**dataclasses.asdict(c.referee), **timing))
+        rules: dict[str, Any] = dataclasses.asdict(c.referee)
+        self.referee = Referee(RefereeConfig(**rules, **timing))
         self.state: GameState = self.referee.initial_state(len(self.names))
         self.broadcaster = (
             Broadcaster(
@@ -205,13 +206,13 @@ class Match:
         odo, necks = self.world.odometry.tolist(), self.world.neck.tolist()
         now, period = self.state.time_s, self.config.period_s
         penalised = self.state.penalised
-        return st, [
-            Observation(
-                now, detections[i], *necks[i], tuple(odo[i]),
-                infos[team]._replace(penalised=True) if penalised[i] else infos[team], period,
-            )
-            for i, team in enumerate(self.teams)
-        ]  # fmt: skip
+        out = []
+        for i, team in enumerate(self.teams):
+            info = infos[team]._replace(penalised=True) if penalised[i] else infos[team]
+            x, y, a = odo[i]
+            pan, tilt = necks[i]
+            out.append(Observation(now, detections[i], pan, tilt, (x, y, a), info, period))
+        return st, out
 
     def command(self, observations: list[Observation], commands: list[Command]) -> None:
         """Every robot's command for this control period (macro actions resolved)."""

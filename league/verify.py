@@ -81,9 +81,9 @@ class _Checker:
         if diff.size:
             i, j = diff[0]
             return f"{where}: {names[i]}.{('pan_rad', 'tilt_rad')[j]} differs"
-        diff = np.flatnonzero(rec["seen"] != new["seen"])
-        if diff.size:
-            return f"{where}: {names[diff[0]]} detected other objects"
+        seen = np.flatnonzero(rec["seen"] != new["seen"])
+        if seen.size:
+            return f"{where}: {names[seen[0]]} detected other objects"
         return f"{where}: the full-precision state digest differs (below float32 resolution)"
 
 

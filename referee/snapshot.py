@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import dataclasses
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -18,6 +19,6 @@ class Snapshot:
     ball_x_m: float
     ball_y_m: float
     ball_radius_m: float
-    robots: np.ndarray = field(default_factory=lambda: np.zeros((0, 6)))
+    robots: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros((0, 6)))
     contacts: tuple[tuple[int, int, float], ...] = ()
     robot_length_m: float = 0.27

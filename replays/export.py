@@ -38,7 +38,7 @@ def export_video(
     timeline = Timeline(replay)
     w, h = renderer.size
     w, h = w - w % 2, h - h % 2  # encoders want even sizes
-    writer = cv2.VideoWriter(str(out), cv2.VideoWriter_fourcc(*"mp4v"), fps, (w, h))
+    writer = cv2.VideoWriter(str(out), cv2.VideoWriter.fourcc(*"mp4v"), fps, (w, h))
     if not writer.isOpened():
         raise ExportError(f"{out}: OpenCV could not open a video writer for this path")
     times = np.arange(from_s, end + 1e-9, speed / fps)

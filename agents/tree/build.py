@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 from agents.tree.gain import entropy, gains, order_by_gain
 from agents.tree.model import MISSING, Node, Tree
@@ -22,7 +22,7 @@ MAX_DEPTH = 64
 
 
 def build_tree(
-    columns: dict[str, Sequence[str]], labels: Sequence[str], method: str, target: str
+    columns: Mapping[str, Sequence[str]], labels: Sequence[str], method: str, target: str
 ) -> Tree:
     """Build a tree of `method` from attribute columns and class labels."""
     if method not in METHODS:
@@ -56,7 +56,7 @@ def _partition(column: Sequence[str], rows: list[int]) -> dict[str, list[int]]:
 
 
 def _grow_fixed(
-    columns: dict[str, Sequence[str]],
+    columns: Mapping[str, Sequence[str]],
     labels: Sequence[str],
     rows: list[int],
     order: list[str],
@@ -74,7 +74,10 @@ def _grow_fixed(
 
 
 def _grow_id3(
-    columns: dict[str, Sequence[str]], labels: Sequence[str], rows: list[int], remaining: list[str]
+    columns: Mapping[str, Sequence[str]],
+    labels: Sequence[str],
+    rows: list[int],
+    remaining: list[str],
 ) -> Node:
     counts = _counts(labels, rows)
     if len(counts) == 1:
@@ -107,7 +110,7 @@ def _is_numeric(column: Sequence[str]) -> bool:
 
 
 def _grow_c45(
-    columns: dict[str, Sequence[str]],
+    columns: Mapping[str, Sequence[str]],
     labels: Sequence[str],
     rows: list[int],
     attributes: list[str],
@@ -119,7 +122,9 @@ def _grow_c45(
         return Node(counts)
     best: tuple[float, str, float | None, dict[str, list[int]]] | None = None
     for a in attributes:
-        split = _best_numeric_split(columns[a], labels, rows) if a in numeric else None
+        split: tuple[float, float | None, dict[str, list[int]]] | None = None
+        if a in numeric:
+            split = _best_numeric_split(columns[a], labels, rows)
         if a not in numeric:
             parts = _partition(columns[a], rows)
             split = (_gain_ratio(labels, rows, parts), None, parts) if len(parts) > 1 else None

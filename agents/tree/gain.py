@@ -10,9 +10,10 @@ from __future__ import annotations
 import math
 from collections import Counter
 from collections.abc import Hashable, Mapping, Sequence
+from typing import Any
 
 
-def entropy(counts: Sequence[float] | Mapping[Hashable, float]) -> float:
+def entropy(counts: Sequence[float] | Mapping[Any, float]) -> float:
     """Entropy in bits of a distribution given by (unnormalised) counts (eqs. 1-2)."""
     values = list(counts.values()) if isinstance(counts, Mapping) else list(counts)
     total = float(sum(values))

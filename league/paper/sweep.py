@@ -83,6 +83,8 @@ def sight_lines(
     where = {names[lm.name]: lm for lm in f.landmarks()}
     out = {}
     for attr in ATTRIBUTES:
+        tx: np.ndarray | float
+        ty: np.ndarray | float
         if attr == "ball":
             tx, ty, reach, z = ball_x, ball_y, cam.range_ball_m, config.ball.radius_m
         else:
