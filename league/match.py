@@ -67,6 +67,21 @@ class MatchResult:
         }
 
 
+def environment() -> dict[str, str]:
+    """Versions that decide floating-point results: bit-for-bit replay needs the same."""
+    import platform
+
+    import pymunk
+
+    return {
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "pymunk": pymunk.version,
+        "chipmunk": pymunk.chipmunk_version,
+        "machine": platform.machine(),
+    }
+
+
 class Recorder(Protocol):
     """Where a match's frames, events and traces go: a replay writer, or a checker."""
 
@@ -127,6 +142,7 @@ class Match:
             "program": "legged-league",
             "program_version": PROGRAM_VERSION,
             "match_spec_version": MATCH_SPEC_VERSION,
+            "environment": environment(),
             "config": self.config.to_dict(),
             "seed": self.config.seed,
             "robot_names": list(self.names),
