@@ -113,7 +113,8 @@ class TreeAgent:
     def act(self, obs: Observation) -> Command:
         seen = self._quantise(obs)
         if obs.game.play_mode != "playing" or obs.game.penalised:
-            self._here, self._walking = None, None
+            # placed by hand or taken off: the last step predicts nothing about the next
+            self._here, self._walking, self._last = None, None, None
             self._trace = {"phase": "waiting"}
             return self._watch_ball(Walk())
         if self._walking is not None:
