@@ -75,6 +75,9 @@ class Detection(NamedTuple):
 
 
 KIND_BALL, KIND_POLE, KIND_GOAL, KIND_ROBOT = 0, 1, 2, 3
+# Added to ray directions so no component is exactly zero (no division by zero in the slab
+# test); far below any direction component that matters (1e-300 on a unit vector).
+_NUDGE = 1e-300 + 1e-300j
 
 
 def wrap(angle: Any) -> Any:
@@ -82,8 +85,7 @@ def wrap(angle: Any) -> Any:
     return np.remainder(angle + np.pi, 2 * np.pi) - np.pi
 
 
-@dataclass(frozen=True, slots=True)
-class RayFan:
+class RayFan(NamedTuple):
     """The rays of every candidate (camera, object) pair: P pairs with K rays each."""
 
     camera: np.ndarray  # (P,) camera (robot) index
@@ -222,10 +224,9 @@ class Camera:
         rot = np.exp(-1j * robots[:, 2])  # (B,) into each box's frame
         centres = robots[:, 0] + 1j * robots[:, 1]
         local_o = ((fan.origin[:, None] - centres) * rot)[:, None, :]  # (P, 1, B)
-        local_d = np.exp(1j * fan.angles)[..., None] * rot  # (P, K, B)
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            x_lo, x_hi = _slab(local_o.real, local_d.real, self.robot.length_m / 2)
-            y_lo, y_hi = _slab(local_o.imag, local_d.imag, self.robot.width_m / 2)
+        local_d = np.exp(1j * fan.angles)[..., None] * rot + _NUDGE  # (P, K, B), never 0 + 0j
+        x_lo, x_hi = _slab(local_o.real, local_d.real, self.robot.length_m / 2)
+        y_lo, y_hi = _slab(local_o.imag, local_d.imag, self.robot.width_m / 2)
         lo, hi = np.maximum(x_lo, y_lo), np.minimum(x_hi, y_hi)
         hit = (lo <= hi) & (hi >= 0) & (lo <= fan.length[..., None])
         skip = (self._box_ids == fan.camera[:, None]) | (
@@ -299,8 +300,8 @@ class Camera:
         values[3] = 0.5 * (fan.e_lo[keep] + fan.e_hi[keep])
         values[4] = frac[keep]
         rows = zip(cams.tolist(), objs.tolist(), values.T.tolist(), boxes, strict=True)
-        self.seen_mask = np.zeros(n, dtype=np.uint32)
-        np.add.at(self.seen_mask, cams, (np.uint32(1) << objs.astype(np.uint32)))
+        bits = np.bincount(cams, weights=np.ldexp(1.0, objs), minlength=n)  # pairs are unique
+        self.seen_mask = bits.astype(np.uint32)
         out: list[list[Detection]] = [[] for _ in range(n)]
         names = self.names
         for cam, obj, (bearing, cbear, dist, elev, vis), box in rows:
@@ -325,7 +326,8 @@ def _normal_quantile(p: float) -> float:
 def _slab(origin: np.ndarray, direction: np.ndarray, half: float) -> tuple[np.ndarray, np.ndarray]:
     """Entry and exit ray parameters of the slab |origin + t*direction| <= half.
 
-    A ray parallel to the slab gets infinite parameters (inside) or NaN (never a hit).
+    `direction` is never exactly 0 (see _NUDGE): a ray parallel to the slab gets huge
+    parameters of the right signs, so it hits only when it runs inside the slab.
     """
     inv = 1.0 / direction
     t1 = (-half - origin) * inv

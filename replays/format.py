@@ -83,18 +83,20 @@ def encode_record(kind: int, payload: bytes) -> bytes:
     return body + _CRC.pack(zlib.crc32(body))
 
 
+_FRAME_HEAD = struct.Struct("<IBBBBdd")
+
+
 def encode_frame(frame: Frame) -> bytes:
-    rec = np.zeros(1, dtype=frame_dtype(frame.robots.shape[0]))
-    rec["tick"], rec["mode"], rec["half"] = (
-        frame.tick,
-        PLAY_MODES.index(frame.play_mode),
-        frame.half,
-    )
-    rec["home"], rec["away"] = frame.home_score, frame.away_score
-    rec["clock"], rec["time"] = frame.clock_s, frame.time_s
-    rec["ball"], rec["robots"], rec["necks"] = frame.ball, frame.robots, frame.necks
-    rec["seen"], rec["digest"] = frame.seen, frame.digest
-    return rec.tobytes()
+    """The packed bytes of `frame_dtype(N)` (built with struct and tobytes: it is hot)."""
+    head = _FRAME_HEAD.pack(
+        frame.tick, PLAY_MODES.index(frame.play_mode), frame.half, frame.home_score,
+        frame.away_score, frame.clock_s, frame.time_s,
+    )  # fmt: skip
+    floats = np.concatenate((frame.ball.ravel(), frame.robots.ravel(), frame.necks.ravel()))
+    return b"".join(
+        (head, floats.astype("<f4").tobytes(), np.asarray(frame.seen, "<u4").tobytes(),
+         _CRC.pack(frame.digest))
+    )  # fmt: skip
 
 
 def decode_frames(payloads: np.ndarray, n_robots: int) -> np.ndarray:
