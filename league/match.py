@@ -36,6 +36,8 @@ from referee.events import BallRepositioned, KickOffAwarded, PenaltyEnded, Robot
 from replays import Frame, ReplayWriter, state_digest
 
 PROGRAM_VERSION = "0.1.0"
+# event kinds `legged match --json` always reports, zero when they did not happen
+EVENT_KINDS = ("goal", "kick_off", "half_time", "full_time", "penalty", "ball_repositioned")
 MATCH_SPEC_VERSION = 1  # bump when a change alters match results (docs/changelog.md)
 
 
@@ -63,7 +65,7 @@ class MatchResult:
             "realtime_factor": self.realtime_factor,
             "replay": self.replay,
             "frames": self.frames,
-            "events": dict(sorted(self.events.items())),
+            "events": dict(sorted({**dict.fromkeys(EVENT_KINDS, 0), **self.events}.items())),
         }
 
 
@@ -175,7 +177,7 @@ class Match:
             self.config.seed,
             s.home_score,
             s.away_score,
-            s.time_s,
+            round(self.world.tick * self.config.dt_s, 9),  # game time, without float drift
             wall,
             path,
             dict(self.counts),

@@ -228,7 +228,7 @@ def sweep(
     progress: Progress = None,
 ) -> dict:  # fmt: skip
     """Section 5 on the Experiment-2 trees (given, found in DIR, or taught now)."""
-    from league.paper.report import bar_figure
+    from league.paper.report import bar_figure, grid_figure
     from league.paper.sweep import run_sweep
 
     config = config or MatchConfig()
@@ -239,6 +239,7 @@ def sweep(
     trees = TreeSet.load(path)
     result = run_sweep(trees, config, progress)
     figures = {
+        "figure_13.png": grid_figure(config, out_dir / "figure_13.png"),
         "figure_14.png": bar_figure(
             result["landmarks_needed"],
             "Figure 14: landmarks needed (ball included)",

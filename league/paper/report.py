@@ -101,3 +101,28 @@ def bar_figure(
     fig.savefig(out, dpi=90)
     plt.close(fig)
     return out
+
+
+def grid_figure(config: Any, out: Path) -> Path:
+    """Figure 13: the sweep's grid of robot and ball positions on the field."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    f = config.field
+    xs = np.round(np.arange(-1.2, 1.2 + 1e-9, 0.15), 6)
+    ys = np.round(np.arange(-0.75, 0.75 + 1e-9, 0.15), 6)
+    gx, gy = np.meshgrid(xs, ys)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.add_patch(plt.Rectangle((-f.half_length_m, -f.half_width_m), f.length_m, f.width_m,
+                               fill=False, color="k"))  # fmt: skip
+    ax.plot(gx.ravel(), gy.ravel(), "k+", markersize=4)
+    for lm in f.landmarks():
+        ax.plot(lm.x_m, lm.y_m, "o" if lm.kind == "pole" else "s", color="tab:red")
+    ax.set_aspect("equal")
+    ax.set_title(
+        "Figure 13: 187 positions x 24 headings (robot and ball never at one point)", fontsize=8
+    )
+    fig.tight_layout()
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+    return out
