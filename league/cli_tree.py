@@ -77,13 +77,18 @@ def cmd_build(args: argparse.Namespace) -> int:
     return _print({"out": str(args.out), "method": args.method, **tree.stats()})
 
 
-def load_tree(path: Path) -> Tree:
+def read_json(path: Path) -> Any:
+    """A JSON file, or a CliError that names it."""
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
+        return json.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise CliError(f"{path}: no such file") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise CliError(f"{path}: not JSON ({exc})") from None
+
+
+def load_tree(path: Path) -> Tree:
+    data = read_json(path)
     try:
         return Tree.from_json(data, str(path))
     except TreeFileError as exc:
@@ -96,12 +101,7 @@ def cmd_stats(args: argparse.Namespace) -> int:
 
 def read_distributions(path: Path, tree: Tree) -> dict[str, dict[str, float]]:
     """A DIST.json checked against the tree: every attribute the tree tests, p >= 0, sum 1."""
-    try:
-        raw = json.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CliError(f"{path}: no such file") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise CliError(f"{path}: not JSON ({exc})") from None
+    raw = read_json(path)
     if not isinstance(raw, dict):
         raise CliError(f"{path}: expected an object {{attribute: {{value: probability}}}}")
     dists: dict[str, dict[str, float]] = {}

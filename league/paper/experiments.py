@@ -103,6 +103,12 @@ def exp1(
     return results
 
 
+def action_tree_table(ours: dict[str, Any], paper: dict[str, Any]) -> str:
+    keys = ("leaves", "min_depth", "mean_depth", "max_depth")
+    rows = [["ours", *(ours[k] for k in keys)], ["paper", *(paper[k] for k in keys)]]
+    return table(["", "leaves", "min", "mean", "max"], rows)
+
+
 def exp1_markdown(r: dict[str, Any], trees: TreeSet, seed: int) -> str:
     a = r["action_tree"]
     p = P.EXP1_ACTION_TREE
@@ -118,14 +124,7 @@ def exp1_markdown(r: dict[str, Any], trees: TreeSet, seed: int) -> str:
             f"# Experiment 1 (seed {seed})",
             f"Teaching: {r['data']} data points from 3 starts x 5 teachings "
             f"(paper: about {P.EXP1_DATA}).",
-            "## Action decision tree\n"
-            + table(
-                ["", "leaves", "min", "mean", "max"],
-                [
-                    ["ours", a["leaves"], a["min_depth"], a["mean_depth"], a["max_depth"]],
-                    ["paper", p["leaves"], p["min_depth"], p["mean_depth"], p["max_depth"]],
-                ],
-            ),
+            "## Action decision tree\n" + action_tree_table(a, p),
             "## Table III: prediction trees\n"
             + table(STATS_HEADER, stats_rows(preds, P.TABLE_III)),
             "## Table IV: order of the action decision tree\n"
@@ -194,14 +193,7 @@ def exp2_markdown(r: dict[str, Any], trees: TreeSet, seed: int) -> str:
             f"Teaching: {r['data']} data points, {r['action_data']} kept for the action tree after "
             f"dropping the trainer's marked mistakes "
             f"(paper: {P.EXP2_DATA} and {P.EXP2_ACTION_DATA}).",
-            "## Table VII: action decision tree\n"
-            + table(
-                ["", "leaves", "min", "mean", "max"],
-                [
-                    ["ours", a["leaves"], a["min_depth"], a["mean_depth"], a["max_depth"]],
-                    ["paper", p["leaves"], p["min_depth"], p["mean_depth"], p["max_depth"]],
-                ],
-            ),
+            "## Table VII: action decision tree\n" + action_tree_table(a, p),
             "## Table VIII: prediction trees\n"
             + table(STATS_HEADER, stats_rows(preds, P.TABLE_VIII)),
             "## Table IX: order of the action decision tree\n"
