@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from agents.percepts import Command, Observation, PlayerInfo, Walk
+from physics.camera import Detection
 
 SWEEP_PERIOD_S = 3.0
 SEARCH_CYCLE_S = 6.0  # while the ball is lost: turn on the spot, then back off a little
@@ -45,12 +46,16 @@ class Memory:
         if self._odo is not None:
             self._carry(self._odo, obs.odometry)
         self._odo = obs.odometry
-        for name in names:
-            d = obs.find(name)
-            if d is not None:
-                x = d.distance_m * math.cos(d.bearing_rad)
-                y = d.distance_m * math.sin(d.bearing_rad)
-                self.seen[name] = Sighting(x, y, obs.time_s)
+        best: dict[str, Detection] = {}
+        for d in obs.detections:  # one pass; the most visible sighting of each name wins
+            if d.name in names and (
+                d.name not in best or d.visible_fraction > best[d.name].visible_fraction
+            ):
+                best[d.name] = d
+        for name, d in best.items():
+            x = d.distance_m * math.cos(d.bearing_rad)
+            y = d.distance_m * math.sin(d.bearing_rad)
+            self.seen[name] = Sighting(x, y, obs.time_s)
 
     def _carry(self, old: tuple[float, float, float], new: tuple[float, float, float]) -> None:
         dxw, dyw, dth = new[0] - old[0], new[1] - old[1], new[2] - old[2]
