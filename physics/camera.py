@@ -96,7 +96,7 @@ class RayFan(NamedTuple):
     in_fov: np.ndarray  # (P, K) inside the horizontal field of view
     cam_rel: np.ndarray  # (P, K) angle relative to the camera axis
     dist: np.ndarray  # (P,) distance camera -> object centre
-    centre: np.ndarray  # (P,) world bearing of the object's centre
+    cam_centre: np.ndarray  # (P,) bearing of the object's centre from the camera axis
     half: np.ndarray  # (P,) half the object's angular extent
     e_lo: np.ndarray  # (P,) elevation of the object's bottom, relative to the camera axis
     e_hi: np.ndarray  # (P,) elevation of its top
@@ -193,12 +193,14 @@ class Camera:
         half[:, :g] = 0.5 * np.abs(span)
         centre[:, :g] = np.arctan2(to_post_b.imag, to_post_b.real) + 0.5 * span
         axis = heading + necks[:, 0]
-        rel = np.abs(wrap(centre - axis[:, None]))
-        cand = (dist <= self.max_range) & (rel <= self._half_h + half)
+        signed = wrap(centre - axis[:, None])  # bearing of each centre from the camera axis
+        cand = (dist <= self.max_range) & (np.abs(signed) <= self._half_h + half)
         cand[self._own_rows, self._own_cols] = False  # a camera does not see its own robot
         ci, oj = np.nonzero(cand)
-        angles = centre[ci, oj, None] + half[ci, oj, None] * self._fan
-        cam_rel = wrap(angles - axis[ci, None])
+        cam_centre = signed[ci, oj]
+        # |cam_rel| stays below 207 degrees, so the field-of-view test needs no wrapping
+        cam_rel = cam_centre[:, None] + half[ci, oj, None] * self._fan
+        angles = cam_rel + axis[ci, None]
         dist_p = dist[ci, oj]
         length = (dist_p - self.radius[oj])[:, None] + self._zero_rays
         if self._n_goals:  # rays to a goal end on its goal line
@@ -212,7 +214,7 @@ class Camera:
         vert = np.maximum(np.minimum(e_hi, hv) - np.maximum(e_lo, -hv), 0.0) / (e_hi - e_lo)
         return RayFan(
             ci, oj, cam[ci], angles, length, np.abs(cam_rel) <= self._half_h, cam_rel,
-            dist_p, centre[ci, oj], half[ci, oj], e_lo, e_hi, vert,
+            dist_p, cam_centre, half[ci, oj], e_lo, e_hi, vert,
         )  # fmt: skip
 
     def occlusion_numpy(self, robots: np.ndarray, fan: RayFan) -> np.ndarray:
@@ -291,11 +293,9 @@ class Camera:
         px[:2] = np.floor(px[:2])
         px[2:] = np.ceil(px[2:])
         boxes = np.minimum(np.maximum(px, 0.0), 2 * self._px_centre).astype(int).T.tolist()
-        pans = necks[cams, 0]
         values = np.empty((5, keep.size))  # bearing, camera bearing, distance, elevation, frac
-        values[1] = wrap(fan.centre[keep] - robots[cams, 2] - pans)
-        values[1] += spec.bearing_noise_rad * noise_b[keep]
-        values[0] = wrap(values[1] + pans)
+        values[1] = fan.cam_centre[keep] + spec.bearing_noise_rad * noise_b[keep]
+        values[0] = wrap(values[1] + necks[cams, 0])
         values[2] = fan.dist[keep] * np.maximum(0.05, 1 + spec.distance_noise_frac * noise_d[keep])
         values[3] = 0.5 * (fan.e_lo[keep] + fan.e_hi[keep])
         values[4] = frac[keep]
