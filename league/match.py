@@ -137,7 +137,6 @@ class Match:
             else None
         )
         self.counts: Counter[str] = Counter()
-        self.applied: list[str] = []  # names of applied referee actions, in order
 
     def header(self) -> dict[str, Any]:
         return {
@@ -254,7 +253,6 @@ class Match:
             world.robot_contacts(), c.robot.length_m,
         )  # fmt: skip
         self.state, events, actions = self.referee.step(self.state, snap, dt)
-        self.applied.extend(a.name for a in actions)
         for e in events:  # the referee decided; the loop does the placing
             if isinstance(e, KickOffAwarded):
                 self._place_for_kickoff()
