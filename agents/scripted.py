@@ -108,9 +108,11 @@ class Attacker:
         pan, tilt = look_at(None if glance else ball, obs)
         if obs.game.play_mode != "playing" or obs.game.penalised:
             return Command(Walk(), pan, tilt)
-        away = leave_own_area(self.memory.recent(own_name, obs.time_s, 3.0))
+        away = leave_own_area(self.memory.recent(own_name, obs.time_s, OWN_GOAL_MEMORY_S))
         if away is not None:  # only the goalie may stand in the own penalty area
             return Command(away, pan, tilt)
+        if goal is not None and goal.distance_m < KEEPER_ZONE_M and self._opponent_ahead(obs):
+            return Command(Walk(-0.04, 0.0, 0.0), pan, tilt)  # walking into the keeper: charging
         if ball is None:
             lost_s = (
                 obs.time_s - self.memory.seen["ball"].time_s if "ball" in self.memory.seen else 0
@@ -119,6 +121,14 @@ class Attacker:
                 return Command(Walk(-0.08, 0.0, 0.0), pan, tilt)  # out of a scrum
             return Command(Walk(0.0, 0.0, 0.6), pan, tilt)
         return Command(self._approach(ball, goal), pan, tilt)
+
+    def _opponent_ahead(self, obs: Observation) -> bool:
+        own = f"robot_{self.info.colour}" if self.info else ""
+        return any(
+            d.name.startswith("robot_") and d.name != own and d.distance_m < 0.35
+            and abs(d.bearing_rad) < 0.6
+            for d in obs.detections
+        )  # fmt: skip
 
     @staticmethod
     def _approach(ball: Sighting, goal: Sighting | None) -> Walk:
@@ -137,6 +147,8 @@ class Attacker:
 
 
 OWN_AREA_M = 0.65  # closer than this to the own goal's centre: leave (the area is 0.3 m deep)
+OWN_GOAL_MEMORY_S = 20.0  # the own goal is behind while attacking: odometry carries it
+KEEPER_ZONE_M = 0.7  # this close to the target goal, do not walk into an opponent (the keeper)
 
 
 def leave_own_area(own_goal: Sighting | None) -> Walk | None:
