@@ -16,6 +16,9 @@ def add_paper_parsers(sub: Any) -> None:
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--config", type=Path, help="match config TOML (field, robot, camera)")
+    p.add_argument(
+        "--placements", type=Path, help="TOML: ball, [starts], per_start, max_steps, ..."
+    )
     p.set_defaults(func=cmd_teach)
 
     paper = sub.add_parser("paper", help="reproduce the paper's experiments")
@@ -44,10 +47,25 @@ def _config(path: Path | None):
 
 
 def cmd_teach(args: argparse.Namespace) -> int:
-    from league.paper.teach import teach
+    import tomllib
+
+    from league.paper.teach import plan, teach
     from league.progress import text_progress
 
-    rows = teach(args.exp, args.out, args.seed, _config(args.config), text_progress("teaching"))
+    overrides = {}
+    if args.placements:
+        try:
+            overrides = tomllib.loads(args.placements.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise CliError(f"{args.placements}: no such file") from None
+        except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+            raise CliError(f"{args.placements}: not valid TOML: {exc}") from None
+    try:
+        teaching = plan(args.exp, overrides, str(args.placements))
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    config = _config(args.config)
+    rows = teach(args.exp, args.out, args.seed, config, text_progress("teaching"), teaching)
     mistakes = sum(r[12] == "1" for r in rows)
     print(json.dumps({"out": str(args.out), "rows": len(rows), "mistakes": mistakes}))
     return 0

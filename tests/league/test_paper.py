@@ -147,3 +147,35 @@ def test_paper_exp2_and_sweep(tmp_path):
     assert sum(sweep["landmarks_needed"].values()) == pytest.approx(1.0)
     assert set(sweep["prediction_success"]) == set(ATTRIBUTES)
     assert (tmp_path / "figure_14.png").exists() and (tmp_path / "figure_15.png").exists()
+
+
+def test_a_placements_file_changes_where_the_robot_is_taught(tmp_path, capsys):
+    places = tmp_path / "places.toml"
+    places.write_text(
+        "ball = [0.8, 0.2]\nper_start = 2\nmax_steps = 3\n[starts]\nnear = [0.2, 0.0]\n"
+    )
+    out = tmp_path / "d.csv"
+    assert main(["teach", "--exp", "1", "--out", str(out), "--placements", str(places)]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert 2 <= result["rows"] <= 6  # one start, two teachings, at most three steps each
+
+
+@pytest.mark.parametrize(
+    ("text", "needle"),
+    [
+        ("bal = [1, 0]\n", "bal: unknown key"),
+        ("ball = [5, 0]\n", "ball: expected [x_m, y_m] on the carpet"),
+        ("per_start = 0\n", "per_start: expected an integer >= 1"),
+        ("mistake_rate = 1.5\n", "mistake_rate"),
+        ("ball = [\n", "not valid TOML"),
+    ],
+)
+def test_bad_placements_exit_2_naming_the_file_and_key(tmp_path, capsys, text, needle):
+    places = tmp_path / "p.toml"
+    places.write_text(text)
+    assert (
+        main(["teach", "--exp", "1", "--out", str(tmp_path / "d.csv"), "--placements", str(places)])
+        == 2
+    )
+    err = capsys.readouterr().err
+    assert needle in err and str(places) in err
