@@ -50,3 +50,11 @@ def test_bad_config_names_the_file_and_the_key(tmp_path, text, needle):
 def test_missing_file_is_a_config_error(tmp_path):
     with pytest.raises(ConfigError, match="no such config file"):
         MatchConfig.from_toml(tmp_path / "nope.toml")
+
+
+def test_the_example_config_loads():
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[2] / "examples" / "match.toml"
+    cfg = MatchConfig.from_toml(path)
+    assert cfg.seed == 7 and cfg.half_s == 300.0 and cfg.referee.penalty_s == 30.0
