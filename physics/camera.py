@@ -43,13 +43,24 @@ class CameraSpec:
     miss_probability: float = 0.03
 
     def __post_init__(self) -> None:
-        for name in ("fov_h_rad", "fov_v_rad", "height_m", "range_ball_m", "range_pole_m"):
+        positive = ("fov_h_rad", "fov_v_rad", "height_m", "range_ball_m", "range_pole_m",
+                    "range_goal_m", "range_robot_m")  # fmt: skip
+        for name in positive:
             if not getattr(self, name) > 0:
                 raise SpecError(f"camera.{name}: expected a value > 0, got {getattr(self, name)!r}")
-        if not 0 < self.fov_h_rad < math.pi or not 0 < self.fov_v_rad < math.pi:
-            raise SpecError("camera.fov_h_rad: fields of view must be between 0 and pi")
-        if self.rays_per_object < 1 or self.width_px < 1 or self.height_px < 1:
-            raise SpecError("camera.rays_per_object: rays and image sizes must be >= 1")
+        for name in ("fov_h_rad", "fov_v_rad"):
+            if not getattr(self, name) < math.pi:
+                raise SpecError(f"camera.{name}: expected a field of view below pi rad")
+        for name in ("rays_per_object", "width_px", "height_px"):
+            if getattr(self, name) < 1:
+                raise SpecError(
+                    f"camera.{name}: expected an integer >= 1, got {getattr(self, name)!r}"
+                )
+        for name in ("bearing_noise_rad", "distance_noise_frac"):
+            if getattr(self, name) < 0:
+                raise SpecError(
+                    f"camera.{name}: expected a value >= 0, got {getattr(self, name)!r}"
+                )
         if not 0 <= self.miss_probability < 1:
             raise SpecError(
                 f"camera.miss_probability: expected 0 <= p < 1, got {self.miss_probability!r}"
