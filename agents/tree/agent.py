@@ -91,7 +91,6 @@ class TreeAgent:
         self.attributes = list(trees.action.order)
         self.actions = list(trees.action.classes)
         self.decisions: list[Decision] = []
-        self._names: dict[str, dict[str, str]] = {}
         self._reset_state()
 
     def _reset_state(self) -> None:
@@ -197,11 +196,7 @@ class TreeAgent:
     # -- pieces ----------------------------------------------------------------------
     def _quantise(self, obs: Observation) -> dict[str, str]:
         """Quantised directions of the attributes in view now (team-relative names)."""
-        names = self._names.get(obs.game.target_goal)
-        if names is None:
-            names = self._names[obs.game.target_goal] = team_landmarks(
-                self.field, obs.game.target_goal
-            )
+        names = team_landmarks(self.field, obs.game.target_goal)
         seen: dict[str, str] = {}
         for det in obs.detections:
             attr = "ball" if det.name == "ball" else names.get(det.name)

@@ -8,6 +8,7 @@ Angles are positive to the left (DESIGN.md section 3), so "a" is the leftmost bi
 
 from __future__ import annotations
 
+import functools
 import math
 
 from physics.camera import Detection
@@ -77,10 +78,12 @@ def values_of(attribute: str) -> tuple[str, ...]:
     return BALL_VALUES if attribute == "ball" else LANDMARK_VALUES
 
 
+@functools.lru_cache(maxsize=64)
 def team_landmarks(field: FieldSpec, target_colour: str) -> dict[str, str]:
     """{object name: team-relative name} for a team attacking the goal of `target_colour`.
 
-    North is toward the target goal; west is to the left when facing north.
+    North is toward the target goal; west is to the left when facing north. Cached (players
+    ask every control period): treat the returned mapping as read-only.
     """
     if target_colour not in (field.positive_goal_colour, field.negative_goal_colour):
         raise ValueError(f"target goal colour {target_colour!r} is not a goal of this field")
