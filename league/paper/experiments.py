@@ -103,19 +103,29 @@ def exp1(
     return results
 
 
-def action_tree_table(ours: dict[str, Any], paper: dict[str, Any]) -> str:
+def tree_sections(
+    r: dict[str, Any], trees: TreeSet, titles: tuple[str, str, str, str],
+    paper_tree: dict[str, Any], paper_stats: dict[str, tuple], paper_order: list[str],
+    paper_orders: dict[str, list[str]],
+) -> list[str]:  # fmt: skip
+    """The four tree tables both experiments print: action tree size, prediction tree
+    sizes, the action tree's order and the prediction trees' orders, ours beside the paper's."""
+    a, preds = r["action_tree"], r["prediction_trees"]
     keys = ("leaves", "min_depth", "mean_depth", "max_depth")
-    rows = [["ours", *(ours[k] for k in keys)], ["paper", *(paper[k] for k in keys)]]
-    return table(["", "leaves", "min", "mean", "max"], rows)
+    size = [["ours", *(a[k] for k in keys)], ["paper", *(paper_tree[k] for k in keys)]]
+    order = [["ours", " ".join(a["order"])], ["paper", " ".join(paper_order)]]
+    orders = [
+        [t, " ".join(trees.predictions[t].order), " ".join(paper_orders.get(t, []))] for t in preds
+    ]
+    return [
+        f"## {titles[0]}\n" + table(["", "leaves", "min", "mean", "max"], size),
+        f"## {titles[1]}\n" + table(STATS_HEADER, stats_rows(preds, paper_stats)),
+        f"## {titles[2]}\n" + table(["", "order"], order),
+        f"## {titles[3]}\n" + table(["tree", "ours", "paper"], orders),
+    ]
 
 
 def exp1_markdown(r: dict[str, Any], trees: TreeSet, seed: int) -> str:
-    a = r["action_tree"]
-    p = P.EXP1_ACTION_TREE
-    preds = r["prediction_trees"]
-    order_rows = [
-        [t, " ".join(trees.predictions[t].order), " ".join(P.TABLE_V.get(t, []))] for t in preds
-    ]
     vi = r["table_vi"]
     vi_rows = [[s, v["trials"], v["steps"], v["re_observations"], v["rate"], v["goals"],
                 *P.TABLE_VI[s]] for s, v in vi.items()]  # fmt: skip
@@ -124,15 +134,20 @@ def exp1_markdown(r: dict[str, Any], trees: TreeSet, seed: int) -> str:
             f"# Experiment 1 (seed {seed})",
             f"Teaching: {r['data']} data points from 3 starts x 5 teachings "
             f"(paper: about {P.EXP1_DATA}).",
-            "## Action decision tree\n" + action_tree_table(a, p),
-            "## Table III: prediction trees\n"
-            + table(STATS_HEADER, stats_rows(preds, P.TABLE_III)),
-            "## Table IV: order of the action decision tree\n"
-            + table(
-                ["", "order"], [["ours", " ".join(a["order"])], ["paper", " ".join(P.TABLE_IV)]]
+            *tree_sections(
+                r,
+                trees,
+                (
+                    "Action decision tree",
+                    "Table III: prediction trees",
+                    "Table IV: order of the action decision tree",
+                    "Table V: order of the prediction trees",
+                ),
+                P.EXP1_ACTION_TREE,
+                P.TABLE_III,
+                P.TABLE_IV,
+                P.TABLE_V,
             ),
-            "## Table V: order of the prediction trees\n"
-            + table(["tree", "ours", "paper"], order_rows),
             "## Table VI: re-observations by the tree agent\n"
             + table(
                 [
@@ -182,26 +197,26 @@ def exp2(
 
 
 def exp2_markdown(r: dict[str, Any], trees: TreeSet, seed: int) -> str:
-    a, p = r["action_tree"], P.TABLE_VII
-    preds = r["prediction_trees"]
-    order_rows = [
-        [t, " ".join(trees.predictions[t].order), " ".join(P.TABLE_X.get(t, []))] for t in preds
-    ]
     return "\n\n".join(
         [
             f"# Experiment 2 (seed {seed})",
             f"Teaching: {r['data']} data points, {r['action_data']} kept for the action tree after "
             f"dropping the trainer's marked mistakes "
             f"(paper: {P.EXP2_DATA} and {P.EXP2_ACTION_DATA}).",
-            "## Table VII: action decision tree\n" + action_tree_table(a, p),
-            "## Table VIII: prediction trees\n"
-            + table(STATS_HEADER, stats_rows(preds, P.TABLE_VIII)),
-            "## Table IX: order of the action decision tree\n"
-            + table(
-                ["", "order"], [["ours", " ".join(a["order"])], ["paper", " ".join(P.TABLE_IX)]]
+            *tree_sections(
+                r,
+                trees,
+                (
+                    "Table VII: action decision tree",
+                    "Table VIII: prediction trees",
+                    "Table IX: order of the action decision tree",
+                    "Table X: order of the prediction trees",
+                ),
+                P.TABLE_VII,
+                P.TABLE_VIII,
+                P.TABLE_IX,
+                P.TABLE_X,
             ),
-            "## Table X: order of the prediction trees\n"
-            + table(["tree", "ours", "paper"], order_rows),
             DISCUSSION_EXP2,
         ]
     )
