@@ -2,7 +2,7 @@
 
 - real-time factor of a full 3 v 3 scripted match (one core, with and without a replay)
 - physics step time (the pymunk space of a match)
-- camera: rays per second, numpy (all cameras at once) vs pymunk segment queries
+- camera: rays per second, the compiled scan (all cameras at once) vs pymunk segment queries
 - tree method: fixed-order build on 1,364 x 10, propagation of 834,768 inputs
 - the paper's section 5 sweep (834,768 simulated observations)
 - replays: full-match size, open + seek, video export speed
@@ -73,15 +73,16 @@ def bench_camera() -> None:
     rng = np.random.default_rng(0)
     fan = cam.fan(st.robots, st.necks, st.ball)
     rays = fan.angles.size
-    reps = 2000
-    t_numpy = best_of(lambda: [cam.occlusion_numpy(st.robots, fan) for _ in range(reps)], 3)
+    reps = 5000
+    t_scan = best_of(lambda: [cam.fan(st.robots, st.necks, st.ball) for _ in range(reps)], 3)
     t_pymunk = best_of(lambda: cam.occlusion_pymunk(match.world.space, fan), 5)
     t_detect = best_of(
         lambda: [cam.detect(st.robots, st.necks, st.ball, rng) for _ in range(reps)], 3
     )
     print(
-        f"camera rays: numpy {rays * reps / t_numpy:,.0f} rays/s, pymunk {rays / t_pymunk:,.0f}"
-        f" rays/s ({rays} rays in view of 6 cameras)"
+        f"camera rays: compiled scan {rays * reps / t_scan:,.0f} rays/s (whole scan incl."
+        f" culling), pymunk segment queries {rays / t_pymunk:,.0f} rays/s ({rays} rays in view"
+        " of 6 cameras)"
     )
     print(f"camera detect, all 6 robots: {t_detect / reps * 1e6:.1f} us per control period")
 

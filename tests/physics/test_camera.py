@@ -154,7 +154,7 @@ def test_mirrored_scene_gives_mirrored_detections(poses, pan, tilt, ball):
 @settings(max_examples=40, deadline=None)
 @given(st.lists(pose, min_size=2, max_size=6), st.floats(-1.5, 1.5),
        st.tuples(st.floats(-1.3, 1.3), st.floats(-0.8, 0.8)))  # fmt: skip
-def test_numpy_rays_agree_with_pymunk_segment_queries(poses, pan, ball):
+def test_compiled_rays_agree_with_pymunk_segment_queries(poses, pan, ball):
     apart = all(
         math.hypot(p[0] - q[0], p[1] - q[1]) > 0.32 for k, p in enumerate(poses) for q in poses[:k]
     )
@@ -167,7 +167,7 @@ def test_numpy_rays_agree_with_pymunk_segment_queries(poses, pan, ball):
     cam = camera(len(poses))
     state = world.state()
     fan = cam.fan(state.robots, necks(len(poses), pan), state.ball)
-    fast = cam.occlusion_numpy(state.robots, fan)
+    fast = fan.blocked
     slow = cam.occlusion_pymunk(world.space, fan)
     # rays grazing a box corner may differ by rounding; anything else is a bug
     assert (fast != slow).sum() <= max(1, fast.size // 500)
