@@ -26,6 +26,7 @@ import numpy as np
 import pymunk
 import pymunk.batch
 
+from physics._world_kernel import control, gather
 from physics.field import FieldSpec
 from physics.robot import BallSpec, RobotSpec
 
@@ -88,10 +89,10 @@ class World:
         for i in range(len(robot_names)):
             self._add_robot(i)
         self._step = _direct_stepper(self.space)
-        self._gait_scale = robot.gait_noise_scale
-        self._gait_abs = np.array(
-            [robot.gait_noise_mps, robot.gait_noise_mps, robot.gait_noise_radps]
-        )
+        self._gait = np.array(  # relative std, then absolute std of forward, left, turn
+            [robot.gait_noise_scale, robot.gait_noise_mps, robot.gait_noise_mps,
+             robot.gait_noise_radps]
+        )  # fmt: skip
         self._odo_scale = robot.odometry_noise_scale
         self._walk_lo = np.array(
             [-robot.max_backward_mps, -robot.max_sideways_mps, -robot.max_turn_radps]
@@ -108,9 +109,12 @@ class World:
         self.odometry = np.zeros((n, 3))  # x_m, y_m, angle_rad in each robot's own frame
         self._buffer = pymunk.batch.Buffer()
         self._body_ids = np.zeros(0, dtype=np.int64)
-        self._robot_rows: np.ndarray | None = None
+        self._robot_rows = np.zeros(0, dtype=np.intp)  # set by the first read
         self._control_rows = np.zeros(0, dtype=np.intp)
         self._ball_row = 0
+        self._rows = np.zeros((0, 6))  # the last batch read (valid while _cached is)
+        self._velocities = np.zeros((0, 3))  # control-body velocities, bound to the buffer
+        self._velocity_buffer = pymunk.batch.Buffer()
         self._cached: WorldState | None = None
         self._arbiter_buffer = pymunk.batch.Buffer()
         self._robot_index: dict[int, int] | None = None
@@ -222,44 +226,27 @@ class World:
     def advance(self, ticks: int) -> None:
         """Run `ticks` physics steps with the current walk and neck commands.
 
-        The gait noise and odometry noise of the period are drawn once, together.
+        The gait noise and odometry noise of the period are drawn once, together; the gait,
+        odometry and necks are one compiled call (physics/_world_kernel.py).
         """
         period_s = ticks * self.dt_s
         noise = self._rng.standard_normal((len(self.robot_bodies), 9))
-        cmd = self.walk_cmd
-        actual = cmd * (1.0 + self._gait_scale * noise[:, :3]) + (cmd != 0) * (
-            self._gait_abs * noise[:, 3:6]
-        )
-        bodies = self._read_bodies()
-        heading = bodies[self._robot_rows, 0] + 0.5 * actual[:, 2] * period_s
-        world_v = (actual[:, 0] + 1j * actual[:, 1]) * np.exp(1j * heading)
-        velocities = bodies[:, 3:6].copy()  # vx, vy, w of every body, changed for controls only
-        velocities[self._control_rows, 0] = world_v.real
-        velocities[self._control_rows, 1] = world_v.imag
-        velocities[self._control_rows, 2] = actual[:, 2]
-        out = pymunk.batch.Buffer()
-        out.set_float_buf(velocities.ravel())
-        pymunk.batch.set_space_bodies(self.space, _SET_FIELDS, out)
-        self._integrate_odometry(cmd * period_s * (1.0 + self._odo_scale * noise[:, 6:9]))
-        self._move_necks(period_s)
+        rows = self._rows if self._cached is not None else self._read_bodies()
+        if self._velocities.shape[0] != rows.shape[0]:
+            self._velocities = np.zeros((rows.shape[0], 3))
+            self._velocity_buffer = pymunk.batch.Buffer()
+            self._velocity_buffer.set_float_buf(self._velocities.reshape(-1))
+        control(
+            rows, self._robot_rows, self._control_rows, self.walk_cmd, noise, self._gait,
+            self._odo_scale, period_s, self.robot_spec.neck_speed_radps * period_s,
+            self._velocities, self.odometry, self.neck, self.neck_target,
+        )  # fmt: skip
+        pymunk.batch.set_space_bodies(self.space, _SET_FIELDS, self._velocity_buffer)
         self._cached = None
         step, dt = self._step, self.dt_s
         for _ in range(ticks):
             step(dt)
         self.tick += ticks
-
-    def _integrate_odometry(self, inc: np.ndarray) -> None:
-        """Add body-frame increments (forward_m, left_m, turn_rad) to each robot's odometry."""
-        odo = self.odometry
-        heading = odo[:, 2] + 0.5 * inc[:, 2]
-        step = (inc[:, 0] + 1j * inc[:, 1]) * np.exp(1j * heading)
-        odo[:, 0] += step.real
-        odo[:, 1] += step.imag
-        odo[:, 2] = np.remainder(odo[:, 2] + inc[:, 2] + np.pi, 2 * np.pi) - np.pi
-
-    def _move_necks(self, period_s: float) -> None:
-        step = self.robot_spec.neck_speed_radps * period_s
-        self.neck += np.minimum(np.maximum(self.neck_target - self.neck, -step), step)
 
     # -- reading --------------------------------------------------------------------
     def _read_bodies(self) -> np.ndarray:
@@ -267,13 +254,14 @@ class World:
         buf = self._buffer
         buf.clear()
         pymunk.batch.get_space_bodies(self.space, _READ_FIELDS, buf)
-        rows = np.frombuffer(buf.float_buf()).reshape(-1, 6)
-        if self._robot_rows is None or len(self._body_ids) != rows.shape[0]:
+        rows = np.frombuffer(buf.float_buf()).reshape(-1, 6).copy()  # the buffer is reused
+        if len(self._body_ids) != rows.shape[0]:
             self._body_ids = np.frombuffer(buf.int_buf(), dtype=np.int64).copy()
             where = {int(bid): k for k, bid in enumerate(self._body_ids)}
             self._ball_row = where[self.ball_body.id]
             self._robot_rows = np.array([where[b.id] for b in self.robot_bodies], dtype=np.intp)
             self._control_rows = np.array([where[b.id] for b in self._controls], dtype=np.intp)
+        self._rows = rows
         return rows
 
     def robot_contacts(self) -> tuple[tuple[int, int, float], ...]:
@@ -300,8 +288,9 @@ class World:
         if self._cached is not None:
             return self._cached
         rows = self._read_bodies()
-        ball = rows[self._ball_row, 1:5].copy()
-        robots = rows[self._robot_rows][:, [1, 2, 0, 3, 4, 5]]
+        n = len(self.robot_bodies)
+        ball, robots = np.empty(4), np.empty((n, 6))
+        gather(rows, self._robot_rows, self._ball_row, ball, robots)
         self._cached = WorldState(self.tick, ball, robots, self.neck.copy())
         return self._cached
 
