@@ -39,6 +39,7 @@ PROGRAM_VERSION = "0.1.0"
 # event kinds `legged match --json` always reports, zero when they did not happen
 EVENT_KINDS = ("goal", "kick_off", "half_time", "full_time", "penalty", "ball_repositioned")
 MATCH_SPEC_VERSION = 1  # bump when a change alters match results (docs/changelog.md)
+_STAND = Walk()
 
 
 @dataclass(frozen=True, slots=True)
@@ -237,12 +238,11 @@ class Match:
 
     def command(self, observations: list[Observation], commands: list[Command]) -> None:
         """Every robot's command for this control period (macro actions resolved)."""
-        walks = [
-            Walk() if o.game.penalised else walk_for(c.walk, o)  # a penalised robot stands still
+        rows = [
+            (*(_STAND if o.game.penalised else walk_for(c.walk, o)), c.pan_rad, c.tilt_rad)
             for c, o in zip(commands, observations, strict=True)
-        ]
-        necks = [(c.pan_rad, c.tilt_rad) for c in commands]
-        self.world.set_commands(np.array(walks, dtype=float), np.array(necks, dtype=float))
+        ]  # a penalised robot stands still
+        self.world.set_command_rows(np.array(rows, dtype=float))
 
     def advance(self, writer: Recorder | None = None) -> None:
         """Physics for one control period, then the referee on the new world."""

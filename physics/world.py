@@ -103,9 +103,12 @@ class World:
         self._neck_lo = np.array([robot.pan_min_rad, robot.tilt_min_rad])
         self._neck_hi = np.array([robot.pan_max_rad, robot.tilt_max_rad])
         n = len(robot_names)
-        self.walk_cmd = np.zeros((n, 3))  # forward_mps, left_mps, turn_radps (body frame)
+        self._command = np.zeros((n, 5))  # walk (forward, left, turn), neck target (pan, tilt)
+        self._command_lo = np.concatenate((self._walk_lo, self._neck_lo))
+        self._command_hi = np.concatenate((self._walk_hi, self._neck_hi))
+        self.walk_cmd = self._command[:, :3]  # forward_mps, left_mps, turn_radps (body frame)
+        self.neck_target = self._command[:, 3:]  # pan_rad, tilt_rad
         self.neck = np.zeros((n, 2))  # pan_rad, tilt_rad
-        self.neck_target = np.zeros((n, 2))
         self.odometry = np.zeros((n, 3))  # x_m, y_m, angle_rad in each robot's own frame
         self._buffer = pymunk.batch.Buffer()
         self._body_ids = np.zeros(0, dtype=np.int64)
@@ -221,6 +224,10 @@ class World:
         """Every robot's walk (N, 3) and neck target (N, 2) at once, clipped as above."""
         np.minimum(np.maximum(walks, self._walk_lo), self._walk_hi, out=self.walk_cmd)
         np.minimum(np.maximum(necks, self._neck_lo), self._neck_hi, out=self.neck_target)
+
+    def set_command_rows(self, rows: np.ndarray) -> None:
+        """Every robot's command as one (N, 5) array: forward, left, turn, pan, tilt."""
+        np.minimum(np.maximum(rows, self._command_lo), self._command_hi, out=self._command)
 
     # -- time -----------------------------------------------------------------------
     def advance(self, ticks: int) -> None:

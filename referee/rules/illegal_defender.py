@@ -13,11 +13,11 @@ from referee.state import TIME_EPS_S, GameState, PlayMode, RefereeConfig
 
 def _defending(state: GameState, snap: Snapshot) -> set[int]:
     out = set()
-    for k in range(len(state.penalised)):
+    xy = snap.robots[:, :2].tolist()  # floats once, not an array lookup per robot
+    for k, (x, y) in enumerate(xy):
         if state.penalised[k] or state.number_of(k) == 0:
             continue
-        own_goal = -state.attack_side(state.team_of(k))
-        if in_penalty_area(snap.field, snap.robots[k, 0], snap.robots[k, 1], own_goal):
+        if in_penalty_area(snap.field, x, y, -state.attack_side(state.team_of(k))):
             out.add(k)
     return out
 
@@ -26,6 +26,8 @@ def track(state: GameState, snap: Snapshot, dt_s: float, config: RefereeConfig) 
     if state.mode is not PlayMode.PLAYING or not state.defend_s:
         return {}
     inside = _defending(state, snap)
+    if not inside and not any(state.defend_s):
+        return {}  # nothing to count and nothing to reset
     return {
         "defend_s": tuple(t + dt_s if k in inside else 0.0 for k, t in enumerate(state.defend_s))
     }
