@@ -171,3 +171,30 @@ def test_compiled_rays_agree_with_pymunk_segment_queries(poses, pan, ball):
     slow = cam.occlusion_pymunk(world.space, fan)
     # rays grazing a box corner may differ by rounding; anything else is a bug
     assert (fast != slow).sum() <= max(1, fast.size // 500)
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.lists(pose, min_size=1, max_size=6), st.floats(-1.5, 1.5), st.floats(-1.2, 0.1),
+       st.tuples(st.floats(-1.5, 1.5), st.floats(-1.0, 1.0)), st.integers(0, 2**32 - 1))  # fmt: skip
+def test_compiled_scan_equals_the_same_code_run_by_python(poses, pan, tilt, ball, seed):
+    """numba must not change what the kernel means (modulo, integer bits, min/max, floor)."""
+    from physics._camera_kernel import scan
+
+    spec = CameraSpec(miss_probability=0.2)  # noise and misses on
+    outputs = []
+    for fn in (scan, scan.py_func):
+        cam = Camera(spec, FIELD, ROBOT, BALL, ("red",) * len(poses))
+        noise = np.random.default_rng(seed).standard_normal((3, len(poses), len(cam.names)))
+        count = fn(robots(*poses), necks(len(poses), pan, tilt), float(ball[0]), float(ball[1]),
+                   noise, *cam._scene, *cam._out, cam.seen_mask)  # fmt: skip
+        outputs.append((count, [a.copy() for a in cam._out], cam.seen_mask.copy()))
+    (count_c, out_c, seen_c), (count_p, out_p, seen_p) = outputs
+    assert count_c == count_p
+    np.testing.assert_array_equal(seen_c, seen_p)
+    cand = out_c[0]
+    np.testing.assert_array_equal(cand, out_p[0])
+    for a, b in zip(out_c[1:6], out_p[1:6], strict=True):  # per-pair figures where cast
+        np.testing.assert_allclose(a[cand], b[cand], rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(out_c[7][:count_c], out_p[7][:count_p])
+    np.testing.assert_allclose(out_c[8][:count_c], out_p[8][:count_p], rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(out_c[9][:count_c], out_p[9][:count_p])

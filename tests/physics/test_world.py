@@ -173,3 +173,21 @@ def test_goal_needs_the_whole_ball_over_the_line_inside_the_mouth(x, y, side):
 def test_bad_field_figures_are_refused_with_the_key_named(data, message):
     with pytest.raises(SpecError, match=message):
         FieldSpec.from_dict(data)
+
+
+def test_noise_free_odometry_follows_the_commanded_arc():
+    """Odometry adds each period's commanded step at the period's mid heading (the midpoint
+    rule): on an arc that lands at delta / (2 sin(delta / 2)) times the exact arc's point,
+    delta being the turn of one period."""
+    w = world(robot=RobotSpec(odometry_noise_scale=0.0))
+    v, turn, periods = 0.1, 0.3, 40  # 4 s: a 1.2 rad arc of radius v / turn
+    w.set_walk(0, v, 0.0, turn)
+    for _ in range(periods):
+        w.advance(10)
+    heading, radius, delta = turn * periods * 0.1, v / turn, turn * 0.1
+    midpoint = delta / (2 * math.sin(delta / 2))
+    assert w.odometry[0, 2] == pytest.approx(heading, abs=1e-12)
+    assert w.odometry[0, 0] == pytest.approx(midpoint * radius * math.sin(heading), rel=1e-9)
+    assert w.odometry[0, 1] == pytest.approx(
+        midpoint * radius * (1 - math.cos(heading)), rel=1e-9
+    )
