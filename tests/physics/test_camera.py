@@ -175,7 +175,8 @@ def test_compiled_rays_agree_with_pymunk_segment_queries(poses, pan, ball):
 
 @settings(max_examples=25, deadline=None)
 @given(st.lists(pose, min_size=1, max_size=6), st.floats(-1.5, 1.5), st.floats(-1.2, 0.1),
-       st.tuples(st.floats(-1.5, 1.5), st.floats(-1.0, 1.0)), st.integers(0, 2**32 - 1))  # fmt: skip
+       st.tuples(st.floats(-1.5, 1.5), st.floats(-1.0, 1.0)), st.integers(0, 2**32 - 1),
+       )  # fmt: skip
 def test_compiled_scan_equals_the_same_code_run_by_python(poses, pan, tilt, ball, seed):
     """numba must not change what the kernel means (modulo, integer bits, min/max, floor)."""
     from physics._camera_kernel import scan

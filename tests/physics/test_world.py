@@ -188,6 +188,4 @@ def test_noise_free_odometry_follows_the_commanded_arc():
     midpoint = delta / (2 * math.sin(delta / 2))
     assert w.odometry[0, 2] == pytest.approx(heading, abs=1e-12)
     assert w.odometry[0, 0] == pytest.approx(midpoint * radius * math.sin(heading), rel=1e-9)
-    assert w.odometry[0, 1] == pytest.approx(
-        midpoint * radius * (1 - math.cos(heading)), rel=1e-9
-    )
+    assert w.odometry[0, 1] == pytest.approx(midpoint * radius * (1 - math.cos(heading)), rel=1e-9)
