@@ -48,7 +48,7 @@ class MatchResult:
     home_score: int
     away_score: int
     sim_seconds: float
-    wall_seconds: float
+    wall_seconds: float  # of run(): the match itself, without imports and construction
     replay: str | None
     events: dict[str, int] = field(default_factory=dict)
     frames: int = 0
@@ -117,6 +117,9 @@ class Match:
         world_rng, self._camera_rng, player_rng = root.spawn(3)
         self.world = World(c.field, c.robot, c.ball, self.names, world_rng, c.dt_s)
         self.camera = Camera(c.camera, c.field, c.robot, c.ball, colours)
+        # A process's first call of a compiled kernel sets numba up (about 0.25 s, once):
+        # done here so that run()'s wall time is the match's, not the process start's.
+        self.world.state()
         self.players = players or [make_player(s, c.field) for s in self.player_specs]
         seeds = player_rng.integers(0, 2**31, size=len(self.players))
         for i, p in enumerate(self.players):
