@@ -1,8 +1,9 @@
 """Speed figures: `python benchmarks/run.py [--quick]`. Prints one line per figure.
 
-- real-time factor of a full 3 v 3 scripted match (one core, with and without a replay)
+- real-time factor of a full 3 v 3 scripted match (one core, with and without a replay;
+  also with LEGGED_KERNELS=numpy)
 - physics step time (the pymunk space of a match)
-- camera: rays per second, the compiled scan (all cameras at once) vs pymunk segment queries
+- camera: rays per second, compiled scan vs numpy scan vs pymunk segment queries
 - tree method: fixed-order build on 1,364 x 10, propagation of 834,768 inputs
 - the paper's section 5 sweep (834,768 simulated observations)
 - replays: full-match size, open + seek, video export speed
@@ -67,24 +68,51 @@ def bench_physics() -> None:
 
 
 def bench_camera() -> None:
+    """Rays per second of the compiled scan, the numpy scan and pymunk segment queries."""
+    from physics.camera import Camera
+
     match = Match(MatchConfig(seed=0, half_s=30.0))
     match.run(None)
-    cam, st = match.camera, match.world.state()
+    c, st = match.config, match.world.state()
     rng = np.random.default_rng(0)
-    fan = cam.fan(st.robots, st.necks, st.ball)
-    rays = fan.angles.size
-    reps = 5000
-    t_scan = best_of(lambda: [cam.fan(st.robots, st.necks, st.ball) for _ in range(reps)], 3)
-    t_pymunk = best_of(lambda: cam.occlusion_pymunk(match.world.space, fan), 5)
-    t_detect = best_of(
-        lambda: [cam.detect(st.robots, st.necks, st.ball, rng) for _ in range(reps)], 3
-    )
+    reps, per_period = 5000, {}
+    for kernels in ("numba", "numpy"):
+        cam = Camera(c.camera, c.field, c.robot, c.ball, match.camera.team_colours, kernels)
+        fan = cam.fan(st.robots, st.necks, st.ball)
+        rays = fan.angles.size
+        t_scan = best_of(
+            lambda cam=cam: [cam.fan(st.robots, st.necks, st.ball) for _ in range(reps)], 3
+        )
+        t_detect = best_of(
+            lambda cam=cam: [cam.detect(st.robots, st.necks, st.ball, rng) for _ in range(reps)],
+            3,
+        )
+        per_period[kernels] = (rays * reps / t_scan, t_detect / reps * 1e6)
+    t_pymunk = best_of(lambda: match.camera.occlusion_pymunk(match.world.space, fan), 5)
+    (nb_rays, nb_us), (np_rays, np_us) = per_period["numba"], per_period["numpy"]
     print(
-        f"camera rays: compiled scan {rays * reps / t_scan:,.0f} rays/s (whole scan incl."
-        f" culling), pymunk segment queries {rays / t_pymunk:,.0f} rays/s ({rays} rays in view"
-        " of 6 cameras)"
+        f"camera rays/s ({rays} rays in view of 6 cameras; whole scan incl. culling): compiled"
+        f" {nb_rays:,.0f}, numpy {np_rays:,.0f}, pymunk segment queries {rays / t_pymunk:,.0f}"
     )
-    print(f"camera detect, all 6 robots: {t_detect / reps * 1e6:.1f} us per control period")
+    print(f"camera detect, all 6 robots, per control period: compiled {nb_us:.1f} us, numpy"
+          f" {np_us:.1f} us")  # fmt: skip
+
+
+def bench_numpy_match(quick: bool) -> None:
+    """The same match with LEGGED_KERNELS=numpy (a fresh process: the choice is global)."""
+    import subprocess
+
+    half_s = 120.0 if quick else 600.0
+    code = (
+        "from league.config import MatchConfig; from league.match import Match; "
+        f"r = Match(MatchConfig(seed=0, half_s={half_s})).run(None); print(r.realtime_factor)"
+    )
+    env = {**os.environ, "LEGGED_KERNELS": "numpy"}
+    root = Path(__file__).resolve().parents[1]
+    done = subprocess.run(
+        [sys.executable, "-c", code], env=env, cwd=root, capture_output=True, text=True, check=True
+    )
+    print(f"match no replay, LEGGED_KERNELS=numpy: real-time factor {float(done.stdout):.0f}x")
 
 
 def bench_replay(quick: bool) -> None:
@@ -120,6 +148,7 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=3, help="runs per match figure")
     args = parser.parse_args()
     bench_match(args.quick, args.repeat)
+    bench_numpy_match(args.quick)
     bench_physics()
     bench_camera()
     bench_replay(args.quick)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -84,7 +85,18 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+KERNEL_CHOICES = ("numba", "numpy")  # as physics/_jit.py, checked before physics is imported
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    kernels = os.environ.get("LEGGED_KERNELS", "numba")
+    if kernels not in KERNEL_CHOICES:
+        print(
+            f"legged: error: environment variable LEGGED_KERNELS: expected "
+            f"{' or '.join(KERNEL_CHOICES)}, got {kernels!r}",
+            file=sys.stderr,
+        )
+        return EXIT_USAGE
     parser = build_parser()
     args = parser.parse_args(argv)
     try:

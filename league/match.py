@@ -74,15 +74,15 @@ def environment() -> dict[str, str]:
     """Versions that decide floating-point results: bit-for-bit replay needs the same."""
     import platform
 
-    import llvmlite
-    import numba
     import pymunk
+
+    from physics._jit import KERNELS, NUMBA_VERSION
 
     return {
         "python": platform.python_version(),
         "numpy": np.__version__,
-        "numba": numba.__version__,  # compiles the camera kernel (physics/_camera_kernel.py)
-        "llvmlite": llvmlite.__version__,
+        "kernels": KERNELS,  # numba-compiled or numpy (physics/_jit.py)
+        "numba": NUMBA_VERSION if KERNELS == "numba" else "",
         "pymunk": pymunk.version,
         "chipmunk": pymunk.chipmunk_version,
         "machine": platform.machine(),

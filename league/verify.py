@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 from league.config import MatchConfig
-from league.match import Match
+from league.match import Match, environment
 from replays.format import PLAY_MODES, Frame, encode_frame
 from replays.reader import Replay
 
@@ -87,6 +87,22 @@ class _Checker:
         return f"{where}: the full-precision state digest differs (below float32 resolution)"
 
 
+def _environment_note(replay: Replay) -> str:
+    """Why a mismatch may be expected: versions that decide floating-point results differ."""
+    recorded, here = replay.header.get("environment", {}), environment()
+    changed = [
+        f"{key} {recorded.get(key, '?')} -> {here.get(key, '?')}"
+        for key in sorted(set(recorded) | set(here))
+        if recorded.get(key) != here.get(key)
+    ]
+    if not changed:
+        return ""
+    return (
+        f" (recorded in another environment: {', '.join(changed)}; bit-for-bit re-simulation"
+        " needs the same one)"
+    )
+
+
 def verify_replay(replay: Replay) -> VerifyResult:
     """Re-simulate and compare every frame; never raises for a mismatch."""
     config = MatchConfig.from_dict(replay.header["config"], f"{replay.path} header")
@@ -98,7 +114,7 @@ def verify_replay(replay: Replay) -> VerifyResult:
     try:
         match.play(checker)  # the same loop that wrote the replay
     except _Mismatch as exc:
-        return VerifyResult(False, checker.k, str(exc))
+        return VerifyResult(False, checker.k, f"{exc}{_environment_note(replay)}")
     if checker.k != len(replay):
         return VerifyResult(False, checker.k, f"re-simulation ended after {checker.k} frames")
     if replay.truncated:

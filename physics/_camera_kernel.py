@@ -17,7 +17,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from physics._jit import jit
 
 TWO_PI = 2.0 * math.pi
 # Added to a ray's direction in a box's frame so no component is exactly zero (no division
@@ -25,13 +26,13 @@ TWO_PI = 2.0 * math.pi
 NUDGE = 1e-300
 
 
-@njit(cache=True, nogil=True)
+@jit
 def wrap(angle: float) -> float:
     """An angle to [-pi, pi), as numpy's remainder-based wrap does it."""
     return (angle + math.pi) % TWO_PI - math.pi  # Python's %: the sign of the divisor
 
 
-@njit(cache=True, nogil=True)
+@jit
 def _slab(origin: float, direction: float, half: float) -> tuple[float, float]:
     """Entry and exit parameters of the slab |origin + t * direction| <= half."""
     inv = 1.0 / direction
@@ -42,7 +43,7 @@ def _slab(origin: float, direction: float, half: float) -> tuple[float, float]:
     return t2, t1
 
 
-@njit(cache=True, nogil=True)
+@jit
 def scan(
     robots: np.ndarray,  # (n, >=3) x, y, heading of every robot (camera b is robot b)
     necks: np.ndarray,  # (n, 2) pan, tilt

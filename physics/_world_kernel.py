@@ -10,10 +10,11 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+
+from physics._jit import jit
 
 
-@njit(cache=True, nogil=True)
+@jit
 def control(
     rows: np.ndarray,  # (bodies, 6) angle, x, y, vx, vy, w in the space's order
     robot_rows: np.ndarray,  # (n,) row of each robot body
@@ -60,7 +61,7 @@ def control(
             neck[i, j] += min(max(neck_target[i, j] - neck[i, j], -neck_step), neck_step)
 
 
-@njit(cache=True, nogil=True)
+@jit
 def gather(
     rows: np.ndarray,  # (bodies, 6) angle, x, y, vx, vy, w
     robot_rows: np.ndarray,

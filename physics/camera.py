@@ -17,7 +17,8 @@ from typing import Any, NamedTuple
 import numpy as np
 import pymunk
 
-from physics._camera_kernel import scan
+from physics import _camera_kernel, _camera_numpy
+from physics._jit import KERNELS
 from physics._validate import SpecError, build_frozen
 from physics.field import FieldSpec
 from physics.robot import BallSpec, RobotSpec
@@ -89,11 +90,6 @@ class Detection(NamedTuple):
 KIND_BALL, KIND_POLE, KIND_GOAL, KIND_ROBOT = 0, 1, 2, 3
 
 
-def wrap(angle: Any) -> Any:
-    """Angles to [-pi, pi)."""
-    return np.remainder(angle + np.pi, 2 * np.pi) - np.pi
-
-
 class RayFan(NamedTuple):
     """The rays of every candidate (camera, object) pair: P pairs with K rays each."""
 
@@ -113,8 +109,9 @@ class RayFan(NamedTuple):
 class Camera:
     """Every camera's rays at once. Built once per match; `detect` per control period.
 
-    The work is one call of the compiled `physics._camera_kernel.scan` over buffers this
-    object owns; `fan` exposes the rays of the last scan for tests and the pymunk check.
+    The work is one call of the compiled `physics._camera_kernel.scan` (or, with
+    `kernels="numpy"`, of `physics._camera_numpy.scan`) over buffers this object owns; `fan`
+    exposes the rays of a scan for tests and the pymunk check.
     """
 
     def __init__(
@@ -124,6 +121,7 @@ class Camera:
         robot: RobotSpec,
         ball: BallSpec,
         team_colours: tuple[str, ...],
+        kernels: str | None = None,
     ) -> None:
         self.spec, self.field, self.robot, self.ball = spec, field, robot, ball
         self.team_colours = team_colours  # one per robot
@@ -181,6 +179,10 @@ class Camera:
         )
         self.seen_mask = np.zeros(n, dtype=np.uint32)  # bit k: object k detected, last detect()
         self._zero_noise = np.zeros((3, n, m))
+        self.kernels = kernels or KERNELS
+        if self.kernels not in ("numba", "numpy"):
+            raise ValueError(f"kernels: expected 'numba' or 'numpy', got {self.kernels!r}")
+        self._impl = _camera_kernel.scan if self.kernels == "numba" else _camera_numpy.scan
 
     def _scalars(self) -> np.ndarray:
         spec = self.spec
@@ -209,7 +211,7 @@ class Camera:
         self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray, noise: np.ndarray
     ) -> int:
         return int(
-            scan(  # C-ordered arrays: one compiled signature for every caller
+            self._impl(  # C-ordered arrays: one compiled signature for every caller
                 np.ascontiguousarray(robots), np.ascontiguousarray(necks),
                 float(ball_xy[0]), float(ball_xy[1]), noise,
                 *self._scene, *self._out, self.seen_mask,

@@ -3,10 +3,14 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
 from league.cli import main
+from league.match import environment
+from league.verify import verify_replay
+from replays import read_replay
 
 LEGGED = [sys.executable, "-m", "league"]
 
@@ -48,3 +52,35 @@ def test_bad_config_exits_2_with_one_line_no_traceback_and_no_replay(tmp_path):
 def test_unknown_player_spec_exits_2(tmp_path, capsys):
     assert main(["match", "--home", "goalie,striker,idle", "--no-replay"]) == 2
     assert "striker" in capsys.readouterr().err
+
+
+def test_numpy_kernels_play_the_same_kind_of_match_deterministically(tmp_path):
+    """LEGGED_KERNELS=numpy (numba missing or unwanted): the match runs, is reproducible,
+    says so in its replay, and a numba re-simulation names the environment change."""
+    env = {**os.environ, "LEGGED_KERNELS": "numpy"}
+    outs = []
+    for name in ("a.replay", "b.replay"):
+        done = subprocess.run(
+            [*LEGGED, "match", "--seed", "5", "--duration", "20", "--out", name, "--json"],
+            cwd=tmp_path, capture_output=True, text=True, env=env,
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        outs.append((tmp_path / name).read_bytes())
+    assert outs[0] == outs[1]
+    replay = read_replay(tmp_path / "a.replay")
+    assert replay.header["environment"]["kernels"] == "numpy"
+    assert replay.header["environment"]["numba"] == ""
+    if environment()["kernels"] == "numba":
+        result = verify_replay(replay)
+        assert result.ok or "kernels numpy -> numba" in result.message
+
+
+def test_an_unknown_kernels_choice_is_refused(tmp_path):
+    env = {**os.environ, "LEGGED_KERNELS": "cuda"}
+    done = subprocess.run(
+        [*LEGGED, "match", "--duration", "5"], cwd=tmp_path, capture_output=True, text=True,
+        env=env,
+    )  # fmt: skip
+    assert done.returncode == 2
+    assert done.stderr.startswith("legged: error: environment variable LEGGED_KERNELS")
+    assert "cuda" in done.stderr and "Traceback" not in done.stderr

@@ -181,15 +181,10 @@ def test_compiled_scan_equals_the_same_code_run_by_python(poses, pan, tilt, ball
     """numba must not change what the kernel means (modulo, integer bits, min/max, floor)."""
     from physics._camera_kernel import scan
 
-    spec = CameraSpec(miss_probability=0.2)  # noise and misses on
-    outputs = []
-    for fn in (scan, scan.py_func):
-        cam = Camera(spec, FIELD, ROBOT, BALL, ("red",) * len(poses))
-        noise = np.random.default_rng(seed).standard_normal((3, len(poses), len(cam.names)))
-        count = fn(robots(*poses), necks(len(poses), pan, tilt), float(ball[0]), float(ball[1]),
-                   noise, *cam._scene, *cam._out, cam.seen_mask)  # fmt: skip
-        outputs.append((count, [a.copy() for a in cam._out], cam.seen_mask.copy()))
-    (count_c, out_c, seen_c), (count_p, out_p, seen_p) = outputs
+    if not hasattr(scan, "py_func"):
+        pytest.skip("the kernels run as Python here (LEGGED_KERNELS=numpy or no numba)")
+    compiled, python = (run_scan(fn, poses, pan, tilt, ball, seed) for fn in (scan, scan.py_func))
+    (count_c, out_c, seen_c), (count_p, out_p, seen_p) = compiled, python
     assert count_c == count_p
     np.testing.assert_array_equal(seen_c, seen_p)
     cand = out_c[0]
@@ -199,3 +194,56 @@ def test_compiled_scan_equals_the_same_code_run_by_python(poses, pan, tilt, ball
     np.testing.assert_array_equal(out_c[7][:count_c], out_p[7][:count_p])
     np.testing.assert_allclose(out_c[8][:count_c], out_p[8][:count_p], rtol=0, atol=1e-12)
     np.testing.assert_array_equal(out_c[9][:count_c], out_p[9][:count_p])
+
+
+def run_scan(fn, poses, pan, tilt, ball, seed):
+    spec = CameraSpec(miss_probability=0.2)  # noise and misses on
+    cam = Camera(spec, FIELD, ROBOT, BALL, ("red",) * len(poses))
+    noise = np.random.default_rng(seed).standard_normal((3, len(poses), len(cam.names)))
+    count = fn(robots(*poses), necks(len(poses), pan, tilt), float(ball[0]), float(ball[1]),
+               noise, *cam._scene, *cam._out, cam.seen_mask)  # fmt: skip
+    return count, [a.copy() for a in cam._out], cam.seen_mask.copy()
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(pose, min_size=1, max_size=6), st.floats(-1.5, 1.5), st.floats(-1.2, 0.1),
+       st.tuples(st.floats(-1.5, 1.5), st.floats(-1.0, 1.0)), st.integers(0, 2**32 - 1),
+       )  # fmt: skip
+def test_numpy_scan_agrees_with_the_kernel(poses, pan, tilt, ball, seed):
+    """Two independent codings of the camera (vectorised complex numpy, scalar loops) give
+    the same candidates, rays, occlusion, fractions, detections and boxes, to rounding."""
+    from physics import _camera_kernel, _camera_numpy
+
+    assume(all(math.hypot(p[0] - q[0], p[1] - q[1]) > 0.32 for k, p in enumerate(poses)
+               for q in poses[:k]))  # fmt: skip  # bodies never overlap in a match
+    k_count, k_out, k_seen = run_scan(_camera_kernel.scan, poses, pan, tilt, ball, seed)
+    n_count, n_out, n_seen = run_scan(_camera_numpy.scan, poses, pan, tilt, ball, seed)
+    cand = k_out[0]
+    assert (cand != n_out[0]).sum() <= 1  # a pair exactly on a range or view limit may flip
+    both = cand & n_out[0]
+    for a, b in zip(k_out[1:4], n_out[1:4], strict=True):  # angles, lengths, camera angles
+        np.testing.assert_allclose(a[both], b[both], rtol=0, atol=1e-9)
+    blocked_k, blocked_n = k_out[4][both], n_out[4][both]
+    assert (blocked_k != blocked_n).sum() <= max(1, blocked_k.size // 500)  # grazing rays
+    np.testing.assert_allclose(k_out[5][both][:, :6], n_out[5][both][:, :6], rtol=0, atol=1e-9)
+    if (blocked_k == blocked_n).all() and (cand == n_out[0]).all():
+        np.testing.assert_allclose(k_out[5][both][:, 6], n_out[5][both][:, 6], atol=1e-9)
+        k_det = {
+            tuple(r): (v, b)
+            for r, v, b in zip(
+                k_out[7][:k_count].tolist(), k_out[8][:k_count], k_out[9][:k_count], strict=True
+            )
+        }
+        n_det = {
+            tuple(r): (v, b)
+            for r, v, b in zip(
+                n_out[7][:n_count].tolist(), n_out[8][:n_count], n_out[9][:n_count], strict=True
+            )
+        }
+        # a fraction exactly on the reporting threshold may flip; nothing else may
+        assert len(set(k_det) ^ set(n_det)) <= 1
+        if set(k_det) == set(n_det):
+            np.testing.assert_array_equal(k_seen, n_seen)
+        for key in set(k_det) & set(n_det):
+            np.testing.assert_allclose(k_det[key][0], n_det[key][0], rtol=0, atol=1e-9)
+            assert np.abs(k_det[key][1] - n_det[key][1]).max() <= 1  # floor/ceil at an edge

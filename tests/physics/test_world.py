@@ -189,3 +189,26 @@ def test_noise_free_odometry_follows_the_commanded_arc():
     assert w.odometry[0, 2] == pytest.approx(heading, abs=1e-12)
     assert w.odometry[0, 0] == pytest.approx(midpoint * radius * math.sin(heading), rel=1e-9)
     assert w.odometry[0, 1] == pytest.approx(midpoint * radius * (1 - math.cos(heading)), rel=1e-9)
+
+
+def test_compiled_world_bookkeeping_equals_the_same_code_run_by_python():
+    from physics._world_kernel import control
+
+    if not hasattr(control, "py_func"):
+        pytest.skip("the kernels run as Python here (LEGGED_KERNELS=numpy or no numba)")
+    rng = np.random.default_rng(7)
+    n, bodies = 6, 13
+    args = [
+        rng.normal(size=(bodies, 6)), rng.permutation(bodies)[:n], rng.permutation(bodies)[:n],
+        rng.normal(size=(n, 3)) * (rng.random((n, 3)) > 0.3), rng.normal(size=(n, 9)),
+        np.array([0.1, 0.005, 0.005, 0.02]), 0.03, 0.1, 0.35,
+    ]  # fmt: skip
+    results = []
+    for fn in (control, control.py_func):
+        same = np.random.default_rng(8)  # the same in/out arrays for both runs
+        state = [np.zeros((bodies, 3)), same.normal(size=(n, 3)), same.normal(size=(n, 2)),
+                 same.normal(size=(n, 2))]  # fmt: skip
+        fn(*args, *state)
+        results.append(state)
+    for a, b in zip(*results, strict=True):
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-12)
