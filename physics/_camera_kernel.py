@@ -3,9 +3,10 @@
 `scan` does for all cameras what `physics.camera` documents: candidate objects (in range
 and overlapping the horizontal field of view), a fan of rays across each one's angular
 extent, an exact ray/box slab test against every other robot body, the visible fraction,
-the image box and the noisy values. It is compiled with numba (no fastmath, so IEEE
-arithmetic in program order: the same inputs give the same bits on one machine) and cached
-on disk, so only the first run on a machine pays the compile (about 2 s).
+the image box and the noisy values. It is compiled with numba through `physics._jit` (no
+fastmath, so IEEE arithmetic in program order: the same inputs give the same bits on one
+machine; cached on disk, so only a machine's first run pays the compile). With
+`LEGGED_KERNELS=numpy` the camera runs `physics._camera_numpy.scan` instead.
 
 One call replaces about 90 numpy calls on tiny arrays, which is where a control period's
 time went (docs/benchmarks.md). Everything is scalar code over preallocated arrays; the
