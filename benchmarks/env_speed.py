@@ -9,17 +9,24 @@ import numpy as np
 
 
 def steps_per_second(make, steps: int = 3000, seed: int = 0) -> float:
+    """env.step calls per second. Random actions are drawn before the clock starts, from
+    each agent's own action space, so the figure is the environment's alone (a Box sample
+    costs about ten times a Discrete one, and the two environments use different spaces)."""
     env = make()
     env.reset(seed=seed)
     rng = np.random.default_rng(seed)
-    spaces = {a: env.action_space(a) for a in env.possible_agents}
-    for s in spaces.values():
-        s.seed(int(rng.integers(1 << 30)))
+    pool = 64
+    actions = {}
+    for a in env.possible_agents:
+        space = env.action_space(a)
+        space.seed(int(rng.integers(1 << 30)))
+        actions[a] = [space.sample() for _ in range(pool)]
     done, start = 0, time.perf_counter()
     while done < steps:
         if not env.agents:
             env.reset(seed=seed + done)
-        env.step({a: spaces[a].sample() for a in env.agents})
+        k = done % pool
+        env.step({a: actions[a][k] for a in env.agents})
         done += 1
     return done / (time.perf_counter() - start)
 

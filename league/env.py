@@ -108,6 +108,7 @@ class LeggedParallelEnv(ParallelEnv):
         self.render_mode = render_mode
         self._seed = seed
         self._index = {n: k for k, n in enumerate(names)}
+        self._slot_names = self._slots()
         self._obs_spaces = {a: self._make_obs_space() for a in self.possible_agents}
         self._act_spaces = {a: self._make_act_space() for a in self.possible_agents}
         self.match: Match | None = None
@@ -179,13 +180,16 @@ class LeggedParallelEnv(ParallelEnv):
     def step(self, actions: dict[str, Any]):
         assert self.match is not None and self._observations is not None, "call reset() first"
         match, observations = self.match, self._observations
-        commands = [p.act(o) for p, o in zip(match.players, observations, strict=True)]
+        commands: list[Command | None] = [None] * len(observations)
         for agent, action in actions.items():
             if agent in self.agents:
                 i = self._index[agent]
                 commands[i] = self._command(agent, action, observations[i])
+        for i, (player, seen) in enumerate(zip(match.players, observations, strict=True)):
+            if commands[i] is None:  # not a learner, or a learner that sent no action
+                commands[i] = player.act(seen)
         before = (match.state.home_score, match.state.away_score)
-        match.command(observations, commands)
+        match.command(observations, [c for c in commands if c is not None])
         match.advance()
         self.cycles += 1
         self._st, self._observations = match.sense()
@@ -238,7 +242,7 @@ class LeggedParallelEnv(ParallelEnv):
     def _encode_senses(
         self, agent: str, obs: Observation, names: dict[str, str], space: spaces.Box
     ) -> np.ndarray:
-        slots = self._slots()
+        slots = self._slot_names
         values = np.zeros((len(slots), SLOT_FEATURES))
         c = self.config
         own = f"robot_{c.home_colour if self._team(agent) == 'home' else c.away_colour}"
@@ -261,7 +265,7 @@ class LeggedParallelEnv(ParallelEnv):
         game = [float(obs.game.kicking_off), min(1.0, obs.game.secs_remaining / self.config.half_s)]
         tail = [obs.pan_rad, obs.tilt_rad, *obs.odometry, *mode, *game]
         out = np.concatenate((values.ravel(), tail)).astype(np.float32)
-        return np.clip(out, space.low, space.high)
+        return np.minimum(np.maximum(out, space.low), space.high)  # np.clip, without its wrapper
 
     def _reward_terms(
         self, agent: str, before: tuple[int, int], after: tuple[int, int]

@@ -110,3 +110,23 @@ def test_the_documented_example_runs():
     )  # fmt: skip
     assert done.returncode == 0, done.stderr
     assert "chase_ball" in done.stdout and "random" in done.stdout
+
+
+def test_learners_are_driven_by_their_actions_and_the_rest_by_their_scripted_players():
+    e = parallel_env(learners=["home_1"], action="macro")
+    e.reset(seed=3)
+    calls = {name: 0 for name in e.match.names}
+
+    def counting(name, act):
+        def wrapped(obs):
+            calls[name] += 1
+            return act(obs)
+
+        return wrapped
+
+    for name, player in zip(e.match.names, e.match.players, strict=True):
+        player.act = counting(name, player.act)
+    for _ in range(5):
+        e.step({"home_1": 0})  # forward
+    assert calls.pop("home_1") == 0  # a learner's scripted stand-in is never consulted
+    assert set(calls.values()) == {5}
