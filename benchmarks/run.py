@@ -57,6 +57,18 @@ def bench_match(quick: bool, repeat: int) -> None:
         )
 
 
+def bench_idle_match(quick: bool, repeat: int) -> None:
+    """The same match with idle players: what the simulator costs without player code."""
+    half_s = 120.0 if quick else 600.0
+    best = max(
+        Match(MatchConfig(seed=0, half_s=half_s, home="idle", away="idle"))
+        .run(None)
+        .realtime_factor
+        for _ in range(repeat)
+    )
+    print(f"match no replay, idle players: real-time factor best {best:.0f}x of {repeat}")
+
+
 def bench_physics() -> None:
     match = Match(MatchConfig(seed=0, half_s=60.0))
     match.run(None)
@@ -149,6 +161,7 @@ def main() -> None:
     args = parser.parse_args()
     bench_match(args.quick, args.repeat)
     bench_numpy_match(args.quick)
+    bench_idle_match(args.quick, args.repeat)
     bench_physics()
     bench_camera()
     bench_replay(args.quick)
