@@ -309,7 +309,7 @@ class Match:
     def frame(self, st: WorldState, sensed: bool) -> Frame:
         """The replay frame of `st`; `sensed`: the cameras' masks of this period are valid."""
         s = self.state
-        seen = self.camera.seen_mask if sensed else np.zeros(len(self.names), np.uint32)
+        seen = self.camera.seen_mask.copy() if sensed else np.zeros(len(self.names), np.uint32)
         return Frame(
             st.tick, s.mode.value, s.half, s.home_score, s.away_score, s.clock_s, s.time_s,
             st.ball, st.robots, st.necks, seen, state_digest(st.ball, st.robots, st.necks),

@@ -177,8 +177,10 @@ class Camera:
             np.zeros((n * m, 5)),
             np.zeros((n * m, 4), dtype=np.int64),
         )
-        self.seen_mask = np.zeros(n, dtype=np.uint32)  # bit k: object k detected, last detect()
+        # bit k: object k detected by the last detect(); overwritten by the next one
+        self.seen_mask = np.zeros(n, dtype=np.uint32)
         self._zero_noise = np.zeros((3, n, m))
+        self._scratch_mask = np.zeros(n, dtype=np.uint32)
         self.kernels = kernels or KERNELS
         if self.kernels not in ("numba", "numpy"):
             raise ValueError(f"kernels: expected 'numba' or 'numpy', got {self.kernels!r}")
@@ -208,13 +210,18 @@ class Camera:
         )
 
     def _scan(
-        self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray, noise: np.ndarray
+        self,
+        robots: np.ndarray,
+        necks: np.ndarray,
+        ball_xy: np.ndarray,
+        noise: np.ndarray,
+        seen: np.ndarray,
     ) -> int:
         return int(
             self._impl(  # C-ordered arrays: one compiled signature for every caller
                 np.ascontiguousarray(robots), np.ascontiguousarray(necks),
                 float(ball_xy[0]), float(ball_xy[1]), noise,
-                *self._scene, *self._out, self.seen_mask,
+                *self._scene, *self._out, seen,
             )
         )  # fmt: skip
 
@@ -224,7 +231,7 @@ class Camera:
         """Noisy detections for every camera, in object order."""
         n, m = robots.shape[0], len(self.names)
         noise = rng.standard_normal((3, n, m))  # fixed-size draws keep the stream deterministic
-        count = self._scan(robots, necks, ball_xy, noise)
+        count = self._scan(robots, necks, ball_xy, noise, self.seen_mask)
         idx, val, box = self._out[7][:count].tolist(), self._out[8][:count].tolist(), self._out[9]
         boxes = box[:count].tolist()
         out: list[list[Detection]] = [[] for _ in range(n)]
@@ -238,7 +245,7 @@ class Camera:
 
     def fan(self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray) -> RayFan:
         """Every candidate pair's rays and which of them robots block (no noise drawn)."""
-        self._scan(robots, necks, ball_xy, self._zero_noise)
+        self._scan(robots, necks, ball_xy, self._zero_noise, self._scratch_mask)  # keep seen_mask
         cand, angles, lengths, cam_rel, blocked, pair, cam_xy = self._out[:7]
         ci, oj = np.nonzero(cand)
         return RayFan(

@@ -247,3 +247,13 @@ def test_numpy_scan_agrees_with_the_kernel(poses, pan, tilt, ball, seed):
         for key in set(k_det) & set(n_det):
             np.testing.assert_allclose(k_det[key][0], n_det[key][0], rtol=0, atol=1e-9)
             assert np.abs(k_det[key][1] - n_det[key][1]).max() <= 1  # floor/ceil at an edge
+
+
+def test_fan_leaves_the_last_detections_seen_mask_alone():
+    cam = camera(2)
+    r = robots((0.0, 0.0, 0.0), (0.5, 0.5, 1.0))
+    cam.detect(r, necks(2), np.array((0.5, 0.0)), np.random.default_rng(0))
+    before = cam.seen_mask.copy()
+    assert before[0] & (1 << cam.names.index("ball"))
+    cam.fan(robots((0.0, 0.0, math.pi), (0.5, 0.5, 1.0)), necks(2), np.array((0.5, 0.0)))
+    np.testing.assert_array_equal(cam.seen_mask, before)
