@@ -226,7 +226,8 @@ class Match:
         st = self.world.state()
         if self.state.mode is PlayMode.FINISHED:
             return st, None
-        detections = self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng)
+        on_field = ~np.array(self.state.penalised, dtype=bool)  # benched robots are not there
+        detections = self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng, on_field)
         infos = {t: self._game_info(t) for t in ("home", "away")}
         odo, necks = self.world.odometry.tolist(), self.world.neck.tolist()
         now, period = self.state.time_s, self.config.period_s

@@ -51,6 +51,7 @@ def scan(
     ball_x: float,
     ball_y: float,
     noise: np.ndarray,  # (3, n, m) standard normals: bearing, distance, miss
+    present: np.ndarray,  # (n,) bool: the robot is on the field (False: benched, penalised)
     static_xy: np.ndarray,  # (s, 2) landmarks, goals first
     posts: np.ndarray,  # (g, 4) the two posts of each goal: ax, ay, bx, by
     radius: np.ndarray,  # (m,) per object
@@ -92,6 +93,11 @@ def scan(
     count = 0
     for c in range(n):
         cx, cy = cam_xy[c, 0], cam_xy[c, 1]
+        if not present[c]:  # a robot taken off the field sees nothing
+            for j in range(m):
+                cand[c, j] = False
+            seen[c] = 0
+            continue
         for o in range(n):
             px, py = cx - robots[o, 0], cy - robots[o, 1]
             local_x[o] = px * box_cos[o] + py * box_sin[o]
@@ -102,8 +108,8 @@ def scan(
         for j in range(m):
             cand[c, j] = False
             owner = robot_index[j]
-            if owner == c:
-                continue  # a camera does not see its own robot
+            if owner == c or (owner >= 0 and not present[owner]):
+                continue  # a camera does not see its own robot, nor one off the field
             if j < n_static:
                 ox, oy = static_xy[j, 0], static_xy[j, 1]
             elif owner < 0:
@@ -143,8 +149,8 @@ def scan(
                 lengths[c, j, r] = length
                 hit = False
                 for o in range(n):
-                    if o in (c, owner):
-                        continue  # never its own body, and a robot does not hide itself
+                    if o in (c, owner) or not present[o]:
+                        continue  # never its own body, a robot does not hide itself
                     co, so = box_cos[o], box_sin[o]
                     ldx = ca * co + sa * so + NUDGE  # the ray's direction in the box frame
                     ldy = sa * co - ca * so + NUDGE

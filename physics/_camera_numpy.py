@@ -37,6 +37,7 @@ def scan(
     ball_x: float,
     ball_y: float,
     noise: np.ndarray,
+    present: np.ndarray,
     static_xy: np.ndarray,
     posts: np.ndarray,
     radius: np.ndarray,
@@ -83,6 +84,8 @@ def scan(
     ok = (dist <= max_range) & (np.abs(signed) <= half_h + half)
     own = robot_index >= 0
     ok[robot_index[own], np.flatnonzero(own)] = False  # a camera does not see its own robot
+    ok[~present] = False  # a robot taken off the field sees nothing ...
+    ok[:, np.flatnonzero(own)[~present[robot_index[own]]]] = False  # ... and is not seen
     ci, oj = np.nonzero(ok)
     cam_centre = signed[ci, oj]
     rel = cam_centre[:, None] + half[ci, oj, None] * fan  # |rel| < 207 deg: no wrapping
@@ -104,7 +107,7 @@ def scan(
     lo, hi = np.maximum(x_lo, y_lo), np.minimum(x_hi, y_hi)
     hit = (lo <= hi) & (hi >= 0) & (lo <= length[..., None])
     boxes = np.arange(n)
-    skip = (boxes == ci[:, None]) | (boxes == robot_index[oj][:, None])  # own body, target
+    skip = (boxes == ci[:, None]) | (boxes == robot_index[oj][:, None]) | ~present  # own, target
     hit &= ~skip[:, None, :]
     block = hit.any(axis=2)
     tilt = necks[ci, 1]

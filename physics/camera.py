@@ -181,6 +181,7 @@ class Camera:
         self.seen_mask = np.zeros(n, dtype=np.uint32)
         self._zero_noise = np.zeros((3, n, m))
         self._scratch_mask = np.zeros(n, dtype=np.uint32)
+        self._all_present = np.ones(n, dtype=np.bool_)
         self.kernels = kernels or KERNELS
         if self.kernels not in ("numba", "numpy"):
             raise ValueError(f"kernels: expected 'numba' or 'numpy', got {self.kernels!r}")
@@ -216,22 +217,33 @@ class Camera:
         ball_xy: np.ndarray,
         noise: np.ndarray,
         seen: np.ndarray,
+        present: np.ndarray | None,
     ) -> int:
         return int(
             self._impl(  # C-ordered arrays: one compiled signature for every caller
                 np.ascontiguousarray(robots), np.ascontiguousarray(necks),
                 float(ball_xy[0]), float(ball_xy[1]), noise,
+                self._all_present if present is None else np.asarray(present, dtype=np.bool_),
                 *self._scene, *self._out, seen,
             )
         )  # fmt: skip
 
     def detect(
-        self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray, rng: np.random.Generator
+        self,
+        robots: np.ndarray,
+        necks: np.ndarray,
+        ball_xy: np.ndarray,
+        rng: np.random.Generator,
+        present: np.ndarray | None = None,
     ) -> list[tuple[Detection, ...]]:
-        """Noisy detections for every camera, in object order."""
+        """Noisy detections for every camera, in object order.
+
+        `present` (N,) marks the robots on the field; one taken off (penalised) neither sees,
+        nor is seen, nor hides anything. Default: all present.
+        """
         n, m = robots.shape[0], len(self.names)
         noise = rng.standard_normal((3, n, m))  # fixed-size draws keep the stream deterministic
-        count = self._scan(robots, necks, ball_xy, noise, self.seen_mask)
+        count = self._scan(robots, necks, ball_xy, noise, self.seen_mask, present)
         idx, val, box = self._out[7][:count].tolist(), self._out[8][:count].tolist(), self._out[9]
         boxes = box[:count].tolist()
         out: list[list[Detection]] = [[] for _ in range(n)]
@@ -243,9 +255,16 @@ class Camera:
             out[cam].append(Detection(names[obj], bearing, cbear, dist, elev, vis, box_px))
         return [tuple(d) for d in out]
 
-    def fan(self, robots: np.ndarray, necks: np.ndarray, ball_xy: np.ndarray) -> RayFan:
+    def fan(
+        self,
+        robots: np.ndarray,
+        necks: np.ndarray,
+        ball_xy: np.ndarray,
+        present: np.ndarray | None = None,
+    ) -> RayFan:
         """Every candidate pair's rays and which of them robots block (no noise drawn)."""
-        self._scan(robots, necks, ball_xy, self._zero_noise, self._scratch_mask)  # keep seen_mask
+        scratch = self._scratch_mask  # seen_mask stays the last detect()'s
+        self._scan(robots, necks, ball_xy, self._zero_noise, scratch, present)
         cand, angles, lengths, cam_rel, blocked, pair, cam_xy = self._out[:7]
         ci, oj = np.nonzero(cand)
         return RayFan(

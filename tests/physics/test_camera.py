@@ -200,8 +200,9 @@ def run_scan(fn, poses, pan, tilt, ball, seed):
     spec = CameraSpec(miss_probability=0.2)  # noise and misses on
     cam = Camera(spec, FIELD, ROBOT, BALL, ("red",) * len(poses))
     noise = np.random.default_rng(seed).standard_normal((3, len(poses), len(cam.names)))
+    present = np.random.default_rng(seed + 1).random(len(poses)) > 0.2
     count = fn(robots(*poses), necks(len(poses), pan, tilt), float(ball[0]), float(ball[1]),
-               noise, *cam._scene, *cam._out, cam.seen_mask)  # fmt: skip
+               noise, present, *cam._scene, *cam._out, cam.seen_mask)  # fmt: skip
     return count, [a.copy() for a in cam._out], cam.seen_mask.copy()
 
 
@@ -257,3 +258,18 @@ def test_fan_leaves_the_last_detections_seen_mask_alone():
     assert before[0] & (1 << cam.names.index("ball"))
     cam.fan(robots((0.0, 0.0, math.pi), (0.5, 0.5, 1.0)), necks(2), np.array((0.5, 0.0)))
     np.testing.assert_array_equal(cam.seen_mask, before)
+
+
+def test_a_robot_off_the_field_is_not_seen_hides_nothing_and_sees_nothing():
+    cam = camera(3)
+    # robot 1 stands between robot 0 and the ball; robot 2 is in robot 0's view
+    r = robots((0.0, 0.0, 0.0), (0.55, 0.0, 0.0), (0.8, 0.25, 0.0))
+    ball = np.array((0.9, 0.0))
+    everyone = cam.detect(r, necks(3), ball, np.random.default_rng(0))
+    assert "ball" not in {d.name for d in everyone[0]}  # hidden by robot 1
+    assert [d.name for d in everyone[0]].count("robot_red") == 2
+    benched = np.array([True, False, True])
+    dets = cam.detect(r, necks(3), ball, np.random.default_rng(0), benched)
+    names = [d.name for d in dets[0]]
+    assert "ball" in names and names.count("robot_red") == 1  # robot 2 only
+    assert dets[1] == () and cam.seen_mask[1] == 0
