@@ -50,7 +50,8 @@ class Referee:
         proposed = [*goal.propose(state, snap), *clock.propose(state, snap, self.config)]
         for rule in RULES:
             proposed.extend(rule.propose(state, snap, self.config))
-        proposed.sort(key=lambda a: (a.priority, a.name))
+        if len(proposed) > 1:
+            proposed.sort(key=lambda a: (a.priority, a.name))
         events: list[Event] = []
         applied: list[Action] = []
         for action in proposed:

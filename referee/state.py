@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import dataclasses
 import enum
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 
 class PlayMode(enum.Enum):
@@ -64,9 +63,12 @@ class RefereeConfig(RuleSpec):
     first_kickoff: str = "home"
 
 
-@dataclass(frozen=True, slots=True)
-class GameState:
-    """The referee's ground truth about the game."""
+class GameState(NamedTuple):
+    """The referee's ground truth about the game (immutable; `evolve` makes a changed copy).
+
+    A named tuple rather than a frozen dataclass: the referee makes up to two new states
+    every control period, and `_replace` is about twice as fast as a field-by-field copy.
+    """
 
     mode: PlayMode = PlayMode.INITIAL
     half: int = 1
@@ -102,13 +104,6 @@ class GameState:
         return self.home_side if team == "home" else -self.home_side
 
 
-_STATE_FIELDS = tuple(f.name for f in dataclasses.fields(GameState))
-
-
 def evolve(state: GameState, **changes: Any) -> GameState:
-    """`dataclasses.replace` for GameState, several times faster (the referee runs ten
-    times a second of game time, thousands of times a match)."""
-    new = object.__new__(GameState)
-    for name in _STATE_FIELDS:
-        object.__setattr__(new, name, changes[name] if name in changes else getattr(state, name))
-    return new
+    """A copy of `state` with `changes` (an unknown field name raises ValueError)."""
+    return state._replace(**changes)

@@ -12,12 +12,14 @@ from referee.state import TIME_EPS_S, GameState, PlayMode, RefereeConfig
 
 
 def _defending(state: GameState, snap: Snapshot) -> set[int]:
+    """Field players (not number 0) on the field and inside their own penalty area."""
     out = set()
-    xy = snap.robots[:, :2].tolist()  # floats once, not an array lookup per robot
-    for k, (x, y) in enumerate(xy):
-        if state.penalised[k] or state.number_of(k) == 0:
+    size = state.team_size
+    for k, (x, y) in enumerate(snap.robots[:, :2].tolist()):  # floats once
+        if k % size == 0 or state.penalised[k]:
             continue
-        if in_penalty_area(snap.field, x, y, -state.attack_side(state.team_of(k))):
+        own_goal = -state.home_side if k < size else state.home_side  # -attack side
+        if in_penalty_area(snap.field, x, y, own_goal):
             out.add(k)
     return out
 

@@ -21,6 +21,8 @@ def track(state: GameState, snap: Snapshot, dt_s: float, config: RefereeConfig) 
 
 
 def propose(state: GameState, snap: Snapshot, config: RefereeConfig) -> list[Action]:
+    if not any(state.penalised):
+        return []
     return [
         ReleaseRobot(k)
         for k, (p, t) in enumerate(zip(state.penalised, state.penalty_s, strict=True))

@@ -17,9 +17,13 @@ _last: list = [None, None, None]  # snapshot, key, result: track and propose sha
 
 def _pushes(state: GameState, snap: Snapshot, config: RefereeConfig) -> tuple[set[int], set[int]]:
     """Robots pushing an opponent now, and robots charging a goalie now."""
-    key = (state.penalised, state.home_side, config)
+    key = (state.penalised, state.home_side, id(config))
     if _last[0] is snap and _last[1] == key:
         return _last[2]
+    if not snap.contacts:  # the common case: nobody touches anybody
+        result: tuple[set[int], set[int]] = (set(), set())
+        _last[:] = [snap, key, result]
+        return result
     result = _look(state, snap, config)
     _last[:] = [snap, key, result]
     return result

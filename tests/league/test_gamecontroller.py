@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import socket
 
 import pytest
@@ -11,11 +10,12 @@ from league.config import MatchConfig
 from league.gamecontroller import PACKET_SIZE, PacketError, Teams, decode, encode
 from league.match import Match
 from referee import PlayMode, Referee, RefereeConfig
+from referee.state import evolve
 
 
 def state(**changes):
     base = Referee(RefereeConfig()).initial_state(6)
-    return dataclasses.replace(base, **changes)
+    return evolve(base, **changes)
 
 
 def test_packet_is_the_spl_layout_of_version_18():

@@ -2,18 +2,17 @@
 
 from __future__ import annotations
 
-import dataclasses
-
 import numpy as np
 import pytest
 
 from physics import FieldSpec
 from referee import PlayMode, Referee, RefereeConfig, Snapshot, kickoff_poses
+from referee.state import evolve
 
 FIELD = FieldSpec()
 CONFIG = RefereeConfig(half_s=600.0, set_s=2.0)
 START = Referee(CONFIG).initial_state(6)
-PLAYING = dataclasses.replace(
+PLAYING = evolve(
     START,
     mode=PlayMode.PLAYING,
     clock_s=100.0,
@@ -36,35 +35,35 @@ CASES = [
     # name, state, ball, dt, expected changes, expected event kinds
     ("start places for kick-off", START, (0, 0), 0.0,
      {"mode": PlayMode.SET, "kicking_team": "home"}, ["kick_off"]),
-    ("set waits", dataclasses.replace(PLAYING, mode=PlayMode.SET, mode_s=0.5), (0, 0), 0.1,
+    ("set waits", evolve(PLAYING, mode=PlayMode.SET, mode_s=0.5), (0, 0), 0.1,
      {"mode": PlayMode.SET}, []),
-    ("set ends", dataclasses.replace(PLAYING, mode=PlayMode.SET, mode_s=1.95), (0, 0), 0.1,
+    ("set ends", evolve(PLAYING, mode=PlayMode.SET, mode_s=1.95), (0, 0), 0.1,
      {"mode": PlayMode.PLAYING, "mode_s": 0.0}, ["play_started"]),
     ("home scores at +x", PLAYING, (1.46, 0.1), 0.1,
      {"home_score": 1, "mode": PlayMode.SET, "kicking_team": "away"}, ["goal", "kick_off"]),
     ("away scores at -x", PLAYING, (-1.46, -0.1), 0.1,
      {"away_score": 1, "mode": PlayMode.SET, "kicking_team": "home"}, ["goal", "kick_off"]),
-    ("after ends change home scores at -x", dataclasses.replace(PLAYING, half=2, home_side=-1),
+    ("after ends change home scores at -x", evolve(PLAYING, half=2, home_side=-1),
      (-1.5, 0.0), 0.1, {"home_score": 1, "kicking_team": "away"}, ["goal", "kick_off"]),
     ("ball on the line is no goal", PLAYING, (1.41, 0.0), 0.1, {"home_score": 0}, []),
     ("ball beside the mouth is no goal but out", PLAYING, (1.45, 0.35), 0.1, {"home_score": 0},
      ["ball_repositioned"]),
-    ("no goal outside playing", dataclasses.replace(PLAYING, mode=PlayMode.SET, mode_s=0.0),
+    ("no goal outside playing", evolve(PLAYING, mode=PlayMode.SET, mode_s=0.0),
      (1.5, 0), 0.1,
      {"home_score": 0}, []),
     ("clock runs in playing", PLAYING, (0, 0), 0.1, {"clock_s": pytest.approx(100.1)}, []),
-    ("clock stopped in set", dataclasses.replace(PLAYING, mode=PlayMode.SET, mode_s=0.0),
+    ("clock stopped in set", evolve(PLAYING, mode=PlayMode.SET, mode_s=0.0),
      (0, 0), 0.1,
      {"clock_s": 100.0, "time_s": pytest.approx(110.1)}, []),
-    ("half time changes ends, away kicks off", dataclasses.replace(PLAYING, clock_s=599.95),
+    ("half time changes ends, away kicks off", evolve(PLAYING, clock_s=599.95),
      (0, 0), 0.1, {"half": 2, "home_side": -1, "clock_s": 0.0, "mode": PlayMode.SET,
                    "kicking_team": "away"}, ["half_time", "kick_off"]),
-    ("full time", dataclasses.replace(PLAYING, half=2, clock_s=599.95), (0, 0), 0.1,
+    ("full time", evolve(PLAYING, half=2, clock_s=599.95), (0, 0), 0.1,
      {"mode": PlayMode.FINISHED}, ["full_time"]),
-    ("goal at the final whistle counts", dataclasses.replace(PLAYING, half=2, clock_s=599.95),
+    ("goal at the final whistle counts", evolve(PLAYING, half=2, clock_s=599.95),
      (1.5, 0.0), 0.1, {"home_score": 1, "mode": PlayMode.FINISHED},
      ["goal", "kick_off", "full_time"]),
-    ("finished stays finished", dataclasses.replace(PLAYING, mode=PlayMode.FINISHED, half=2,
+    ("finished stays finished", evolve(PLAYING, mode=PlayMode.FINISHED, half=2,
      clock_s=600.0), (1.5, 0.0), 0.1, {"mode": PlayMode.FINISHED, "home_score": 0}, []),
 ]  # fmt: skip
 
@@ -78,16 +77,14 @@ def test_rule_table(name, state, ball, dt, expected, kinds):
 
 
 def test_actions_are_applied_by_priority_not_by_rule_order():
-    state = dataclasses.replace(PLAYING, half=2, clock_s=599.95)
+    state = evolve(PLAYING, half=2, clock_s=599.95)
     _, _, actions = Referee(CONFIG).step(state, snap(1.5, 0.0), 0.1)
     assert [a.name for a in actions] == ["AwardGoal", "EndMatch"]
 
 
 def test_mirrored_goal_gives_the_mirrored_decision():
     home, _, _ = Referee(CONFIG).step(PLAYING, snap(1.5, 0.1), 0.1)
-    away, _, _ = Referee(CONFIG).step(
-        dataclasses.replace(PLAYING, home_side=-1), snap(-1.5, -0.1), 0.1
-    )
+    away, _, _ = Referee(CONFIG).step(evolve(PLAYING, home_side=-1), snap(-1.5, -0.1), 0.1)
     assert (home.home_score, home.away_score) == (away.home_score, away.away_score) == (1, 0)
 
 

@@ -12,11 +12,12 @@ from league.config import MatchConfig
 from league.match import Match
 from physics import FieldSpec
 from referee import PlayMode, Referee, RefereeConfig, Snapshot
+from referee.state import evolve
 
 FIELD = FieldSpec()
 CONFIG = RefereeConfig()
 REF = Referee(CONFIG)
-PLAYING = dataclasses.replace(
+PLAYING = evolve(
     REF.initial_state(6), mode=PlayMode.PLAYING, time_s=100.0, clock_s=90.0, mode_s=50.0,
     ball_anchor=(0.0, 0.0, 99.0),
 )  # fmt: skip
@@ -86,7 +87,7 @@ def test_the_goalie_may_stand_in_its_area():
 
 
 def test_penalty_time_runs_with_play_then_the_robot_returns():
-    state = dataclasses.replace(PLAYING, penalised=(False, True, *[False] * 4),
+    state = evolve(PLAYING, penalised=(False, True, *[False] * 4),
                                 penalty_s=(0, 0.15, 0, 0, 0, 0))  # fmt: skip
     state, events, _ = step(state)
     assert kinds(events) == [] and state.penalty_s[1] == pytest.approx(0.05)
@@ -96,13 +97,13 @@ def test_penalty_time_runs_with_play_then_the_robot_returns():
 
 def test_penalty_time_stops_outside_play():
     benched = {"penalised": (True, *[False] * 5), "penalty_s": (10.0, 0, 0, 0, 0, 0)}
-    state = dataclasses.replace(PLAYING, mode=PlayMode.SET, mode_s=0.0, **benched)
+    state = evolve(PLAYING, mode=PlayMode.SET, mode_s=0.0, **benched)
     state, _, _ = step(state)
     assert state.penalty_s[0] == 10.0
 
 
 def test_a_stuck_ball_goes_to_the_nearest_free_spot():
-    state = dataclasses.replace(PLAYING, ball_anchor=(0.3, 0.1, 100.0 - CONFIG.stuck_s))
+    state = evolve(PLAYING, ball_anchor=(0.3, 0.1, 100.0 - CONFIG.stuck_s))
     state, events, _ = step(state, ball=(0.3, 0.1))
     assert kinds(events) == ["ball_repositioned"] and events[0].reason == "stuck"
     spot = (events[0].x_m, events[0].y_m)
@@ -119,7 +120,7 @@ def test_a_moving_ball_is_never_stuck():
 
 def test_stuck_ball_can_restart_with_a_kick_off():
     ref = Referee(dataclasses.replace(CONFIG, stuck_restart="kick_off"))
-    state = dataclasses.replace(PLAYING, ball_anchor=(0.3, 0.1, 100.0 - CONFIG.stuck_s))
+    state = evolve(PLAYING, ball_anchor=(0.3, 0.1, 100.0 - CONFIG.stuck_s))
     state, events, _ = ref.step(state, Snapshot(FIELD, 0.3, 0.1, 0.04, robots()), 0.1)
     assert kinds(events) == ["kick_off"] and state.mode is PlayMode.SET
 
