@@ -17,8 +17,6 @@ from typing import Any, NamedTuple
 import numpy as np
 import pymunk
 
-from physics import _camera_kernel, _camera_numpy
-from physics._jit import KERNELS
 from physics._validate import SpecError, build_frozen
 from physics.field import FieldSpec
 from physics.robot import BallSpec, RobotSpec
@@ -182,10 +180,18 @@ class Camera:
         self._zero_noise = np.zeros((3, n, m))
         self._scratch_mask = np.zeros(n, dtype=np.uint32)
         self._all_present = np.ones(n, dtype=np.bool_)
+        # imported here, not at the top: importing numba costs about 0.3 s, which commands
+        # that never simulate (`legged --help`, `legged replay info`) should not pay
+        from physics._jit import KERNELS
+
         self.kernels = kernels or KERNELS
         if self.kernels not in ("numba", "numpy"):
             raise ValueError(f"kernels: expected 'numba' or 'numpy', got {self.kernels!r}")
-        self._impl = _camera_kernel.scan if self.kernels == "numba" else _camera_numpy.scan
+        if self.kernels == "numba":
+            from physics._camera_kernel import scan
+        else:
+            from physics._camera_numpy import scan
+        self._impl = scan
 
     def _scalars(self) -> np.ndarray:
         spec = self.spec

@@ -26,7 +26,6 @@ import numpy as np
 import pymunk
 import pymunk.batch
 
-from physics._world_kernel import control, gather
 from physics.field import FieldSpec
 from physics.robot import BallSpec, RobotSpec
 
@@ -89,6 +88,9 @@ class World:
         for i in range(len(robot_names)):
             self._add_robot(i)
         self._step = _direct_stepper(self.space)
+        from physics import _world_kernel  # here: importing numba costs ~0.3 s (see Camera)
+
+        self._control, self._gather = _world_kernel.control, _world_kernel.gather
         self._gait = np.array(  # relative std, then absolute std of forward, left, turn
             [robot.gait_noise_scale, robot.gait_noise_mps, robot.gait_noise_mps,
              robot.gait_noise_radps]
@@ -243,7 +245,7 @@ class World:
             self._velocities = np.zeros((rows.shape[0], 3))
             self._velocity_buffer = pymunk.batch.Buffer()
             self._velocity_buffer.set_float_buf(self._velocities.reshape(-1))
-        control(
+        self._control(
             rows, self._robot_rows, self._control_rows, self.walk_cmd, noise, self._gait,
             self._odo_scale, period_s, self.robot_spec.neck_speed_radps * period_s,
             self._velocities, self.odometry, self.neck, self.neck_target,
@@ -297,7 +299,7 @@ class World:
         rows = self._read_bodies()
         n = len(self.robot_bodies)
         ball, robots = np.empty(4), np.empty((n, 6))
-        gather(rows, self._robot_rows, self._ball_row, ball, robots)
+        self._gather(rows, self._robot_rows, self._ball_row, ball, robots)
         self._cached = WorldState(self.tick, ball, robots, self.neck.copy())
         return self._cached
 
