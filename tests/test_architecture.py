@@ -47,3 +47,18 @@ def test_core_has_no_sockets_windows_clocks_or_global_randomness(package):
 def test_replays_never_import_pymunk():
     for path in (ROOT / "replays").rglob("*.py"):
         assert "pymunk" not in imports(path), path
+
+
+def test_commands_that_never_simulate_do_not_import_numba():
+    """numba costs about 0.3 s to import; the CLI, the replay reader and the tree tools
+    import it only once a World or a Camera is built."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, league.cli, replays, agents.tree; league.cli.build_parser(); "
+        "print('numba' in sys.modules)"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "False"
