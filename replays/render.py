@@ -100,17 +100,18 @@ class Renderer:
         status: str = "",
     ) -> None:
         ov = overlays or Overlays()
+        benched = benched_robots(events or [])
         surface.fill(PANEL)
         self._field(surface)
         if ov.cones:
-            self._cones(surface, frame)
+            self._cones(surface, frame, benched)
         if ov.detections:
             self._detections(surface, frame)
         if ov.trail and trail:
             pts = [self.to_px(x, y) for x, y in trail]
             if len(pts) > 1:
                 pygame.draw.lines(surface, (255, 200, 120), False, pts, 2)
-        self._robots(surface, frame, ov.numbers)
+        self._robots(surface, frame, ov.numbers, benched)
         pygame.draw.circle(
             surface, BALL, self.to_px(*frame.ball[:2]), max(3, int(self.ball_r * self.scale))
         )
@@ -154,11 +155,13 @@ class Renderer:
         off = self.robot["length_m"] / 2
         return x + off * math.cos(a), y + off * math.sin(a), a
 
-    def _cones(self, s: pygame.Surface, frame: Frame) -> None:
+    def _cones(self, s: pygame.Surface, frame: Frame, benched: set[int]) -> None:
         half = self.camera["fov_h_rad"] / 2
         reach = self.camera["range_pole_m"]
         layer = pygame.Surface(s.get_size(), pygame.SRCALPHA)
         for i in range(len(self.names)):
+            if i in benched:
+                continue  # off the field: its camera reports nothing
             x, y, a = self._nose(frame, i)
             axis = a + float(frame.necks[i, 0])
             pts = [self.to_px(x, y)]
@@ -194,14 +197,17 @@ class Renderer:
                     if xy is not None:
                         pygame.draw.line(s, (255, 255, 255), start, self.to_px(*xy), 1)
 
-    def _robots(self, s: pygame.Surface, frame: Frame, numbers: bool) -> None:
+    def _robots(self, s: pygame.Surface, frame: Frame, numbers: bool, benched: set[int]) -> None:
         hl, hw = self.robot["length_m"] / 2, self.robot["width_m"] / 2
         for i, name in enumerate(self.names):
             x, y, a = (float(v) for v in frame.robots[i, :3])
             c, sn = math.cos(a), math.sin(a)
             corners = [(hl, hw), (hl, -hw), (-hl, -hw), (-hl, hw)]
             pts = [self.to_px(x + c * u - sn * v, y + sn * u + c * v) for u, v in corners]
-            pygame.draw.polygon(s, COLOURS[self.robot_colours[i]], pts)
+            r, g, b = COLOURS[self.robot_colours[i]]
+            if i in benched:  # penalised: drawn faded where it waits, beside the field
+                r, g, b = ((v + 2 * p) // 3 for v, p in zip((r, g, b), PANEL, strict=True))
+            pygame.draw.polygon(s, (r, g, b), pts)
             nose = self._nose(frame, i)
             pygame.draw.line(s, (255, 255, 255), self.to_px(x, y), self.to_px(nose[0], nose[1]), 2)
             if numbers:
@@ -274,3 +280,14 @@ class Renderer:
         for k, line in enumerate(lines):
             box.blit(self.font.render(line, True, TEXT), (12, 10 + 20 * k))
         s.blit(box, (40, 40))
+
+
+def benched_robots(events: list[dict[str, Any]]) -> set[int]:
+    """Robots penalised and not yet back, after `events` (in match order)."""
+    out: set[int] = set()
+    for e in events:
+        if e["kind"] == "penalty":
+            out.add(int(e["robot"]))
+        elif e["kind"] == "penalty_over":
+            out.discard(int(e["robot"]))
+    return out

@@ -177,3 +177,17 @@ def test_seeking_lands_on_the_last_frame_at_or_before_the_time(short_replay, at)
     assert replay.times[k] <= max(at, replay.times[0]) + 1e-9
     if k + 1 < len(replay):
         assert replay.times[k + 1] > at
+
+
+def test_benched_robots_follow_penalty_events_in_order():
+    from replays.render import benched_robots
+
+    events = [
+        {"kind": "penalty", "robot": 1, "time_s": 10.0},
+        {"kind": "penalty", "robot": 4, "time_s": 12.0},
+        {"kind": "goal", "team": "home", "time_s": 20.0},
+        {"kind": "penalty_over", "robot": 1, "time_s": 40.0},
+    ]
+    assert benched_robots(events[:2]) == {1, 4}
+    assert benched_robots(events) == {4}
+    assert benched_robots([]) == set()
