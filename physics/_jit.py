@@ -30,10 +30,13 @@ if KERNELS == "numba":
 
 
 def jit(fn: F) -> F:
-    """numba's njit (no fastmath: IEEE arithmetic in program order; cached on disk), or the
-    function itself when the kernels run as Python."""
+    """numba's njit (no fastmath: IEEE arithmetic in program order; cached on disk where a
+    folder is writable), or the function itself when the kernels run as Python."""
     if KERNELS != "numba":
         return fn
     from numba import njit
 
-    return cast(F, njit(cache=True, nogil=True)(fn))
+    try:
+        return cast(F, njit(cache=True, nogil=True)(fn))
+    except RuntimeError:  # no writable cache folder anywhere: compile in each process instead
+        return cast(F, njit(nogil=True)(fn))

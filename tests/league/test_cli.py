@@ -7,6 +7,8 @@ import os
 import subprocess
 import sys
 
+import pytest
+
 from league.cli import main
 from league.match import environment
 from league.verify import verify_replay
@@ -84,3 +86,20 @@ def test_an_unknown_kernels_choice_is_refused(tmp_path):
     assert done.returncode == 2
     assert done.stderr.startswith("legged: error: environment variable LEGGED_KERNELS")
     assert "cuda" in done.stderr and "Traceback" not in done.stderr
+
+
+def test_a_match_runs_where_numba_can_cache_nowhere(tmp_path):
+    """A read-only install with no writable cache folder: numba refuses cache=True; the
+    kernels are then compiled in the process and the match is the same."""
+    if environment()["kernels"] != "numba":
+        pytest.skip("the kernels run as Python here")
+    env = {**os.environ, "NUMBA_CACHE_LOCATOR_CLASSES": "IPythonCacheLocator"}  # finds none
+    outs = []
+    for name, extra in (("nocache.replay", env), ("cached.replay", dict(os.environ))):
+        done = subprocess.run(
+            [*LEGGED, "match", "--seed", "1", "--duration", "6", "--out", name],
+            cwd=tmp_path, capture_output=True, text=True, env=extra,
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        outs.append((tmp_path / name).read_bytes())
+    assert outs[0] == outs[1]
