@@ -169,7 +169,7 @@ OPPONENT_MEMORY_S = 2.0
 DRIBBLE_M = 0.3  # the ball this close: pushing it
 # Pushing the ball near the target goal (or with the goal out of memory) at most this fast,
 # not the top 0.15 m/s: a keeper behind the ball is then rarely charged (0.08 m/s towards it
-# in contact). Measured over seeds 6-17: charging 47 -> 8 a dozen matches, goals 29 -> 26.
+# in contact). Over the twelve full matches of seeds 6-17: charging 47 -> 8, goals 29 -> 26.
 CAREFUL_MPS = 0.10
 
 
