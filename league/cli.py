@@ -32,6 +32,14 @@ def _match_parser(sub: Any) -> None:
         const="127.0.0.1:3838",
         help="broadcast GameController packets (default 127.0.0.1:3838)",
     )
+    p.add_argument(
+        "--realtime",
+        metavar="FACTOR",
+        type=float,
+        nargs="?",
+        const=1.0,
+        help="pace game time at FACTOR times the wall clock (default 1: a real game's pace)",
+    )
     p.set_defaults(func=cmd_match)
 
 
@@ -56,8 +64,10 @@ def cmd_match(args: argparse.Namespace) -> int:
         match = Match(config)
     except (ConfigError, PlayerSpecError) as exc:
         raise CliError(str(exc)) from None
+    if args.realtime is not None and not args.realtime > 0:
+        raise CliError(f"--realtime: expected a factor > 0, got {args.realtime!r}")
     out = None if args.no_replay else (args.out or Path(f"match-{config.seed}.replay"))
-    result = match.run(out)
+    result = match.run(out, realtime=args.realtime)
     if args.json:
         print(json.dumps(result.to_json()))
     else:

@@ -120,6 +120,7 @@ class Match:
         # A process's first call of a compiled kernel sets numba up (about 0.25 s, once):
         # done here so that run()'s wall time is the match's, not the process start's.
         self.world.state()
+        self._pace: tuple[float, float] | None = None  # (wall start, factor) of a paced run
         self.players = players or [make_player(s, c.field) for s in self.player_specs]
         seeds = player_rng.integers(0, 2**31, size=len(self.players))
         for i, p in enumerate(self.players):
@@ -165,9 +166,19 @@ class Match:
             "landmarks": [dataclasses.asdict(lm) for lm in self.config.field.landmarks()],
         }
 
-    def run(self, out: str | Path | None = None) -> MatchResult:
+    def run(self, out: str | Path | None = None, realtime: float | None = None) -> MatchResult:
+        """Play to full time, writing a replay to `out` if given.
+
+        `realtime`: run game time at most this many times as fast as the wall clock (1.0:
+        as fast as a real game, for a GameController listener or a spectator). Pacing only
+        waits; the match is the same.
+        """
+        if realtime is not None and not realtime > 0:
+            raise ValueError(f"realtime: expected a factor > 0, got {realtime!r}")
         start = time.perf_counter()  # wall clock only for the report, never in the replay
         writer = ReplayWriter(out, self.header()) if out is not None else None
+        if realtime is not None:
+            self._pace = (start, realtime)
         try:
             frames = self.play(writer)
             path = str(writer.close(self._summary())) if writer else None
@@ -215,6 +226,16 @@ class Match:
                         writer.trace(st.tick, name, trace)
             self.command(observations, commands)
             self.advance(writer)
+            if self._pace is not None:
+                self._wait()
+
+    def _wait(self) -> None:
+        """Sleep until the wall clock catches up with game time (paced runs only)."""
+        assert self._pace is not None
+        start, factor = self._pace
+        ahead = start + self.state.time_s / factor - time.perf_counter()
+        if ahead > 0:
+            time.sleep(ahead)
 
     # -- the loop in steps (the PettingZoo env drives these one control period at a time) --
     def begin(self, writer: Recorder | None = None) -> None:

@@ -103,3 +103,25 @@ def test_a_match_runs_where_numba_can_cache_nowhere(tmp_path):
         assert done.returncode == 0, done.stderr
         outs.append((tmp_path / name).read_bytes())
     assert outs[0] == outs[1]
+
+
+def test_a_paced_match_keeps_to_the_wall_clock_and_is_the_same_match(tmp_path):
+    fast, paced = tmp_path / "fast.replay", tmp_path / "paced.replay"
+    args = ["match", "--seed", "3", "--duration", "3", "--json"]
+    assert main([*args, "--out", str(fast)]) == 0
+    assert main([*args, "--out", str(paced), "--realtime", "8"]) == 0
+    assert fast.read_bytes() == paced.read_bytes()  # pacing only waits
+
+
+def test_pacing_waits_for_the_wall_clock():
+    from league.config import MatchConfig
+    from league.match import Match
+
+    result = Match(MatchConfig(seed=1, half_s=1.0)).run(None, realtime=10.0)
+    assert result.wall_seconds >= result.sim_seconds / 10.0 - 0.1  # the last period's wait
+    assert result.realtime_factor <= 10.0 * 1.2
+
+
+def test_a_bad_pace_is_refused(capsys):
+    assert main(["match", "--duration", "2", "--realtime", "-1", "--no-replay"]) == 2
+    assert "--realtime: expected a factor > 0" in capsys.readouterr().err
