@@ -16,7 +16,7 @@ import numpy as np
 EXP1_ACTIONS = ("forward", "left_forward", "right_forward")
 EXP2_ACTIONS = (*EXP1_ACTIONS, "rotate_left", "rotate_right", "track_ball")
 STRAIGHT_RAD = math.radians(12.0)  # within this, walk straight
-ALIGNED_RAD = math.radians(25.0)  # robot -> ball within this of ball -> goal: behind the ball
+ALIGNED_RAD = math.radians(40.0)  # robot -> ball within this of ball -> goal: behind the ball
 ROTATE_RAD = math.radians(60.0)  # beyond this, turn on the spot (experiment 2)
 BEHIND_M = 0.25  # aim point behind the ball while going around it
 DRIBBLE_M = 0.5  # track the ball when behind it and this close (experiment 2)
