@@ -105,7 +105,7 @@ def test_a_match_runs_where_numba_can_cache_nowhere(tmp_path):
     assert outs[0] == outs[1]
 
 
-def test_a_paced_match_keeps_to_the_wall_clock_and_is_the_same_match(tmp_path):
+def test_a_paced_match_is_the_same_match(tmp_path):
     fast, paced = tmp_path / "fast.replay", tmp_path / "paced.replay"
     args = ["match", "--seed", "3", "--duration", "3", "--json"]
     assert main([*args, "--out", str(fast)]) == 0
