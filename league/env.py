@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from typing import Any, ClassVar
+from typing import Any, ClassVar, cast
 
 import numpy as np
 from gymnasium import spaces
@@ -189,7 +189,7 @@ class LeggedParallelEnv(ParallelEnv):
             if commands[i] is None:  # not a learner, or a learner that sent no action
                 commands[i] = player.act(seen)
         before = (match.state.home_score, match.state.away_score)
-        match.command(observations, [c for c in commands if c is not None])
+        match.command(observations, cast(list[Command], commands))  # every slot is filled
         match.advance()
         self.cycles += 1
         self._st, self._observations = match.sense()

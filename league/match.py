@@ -247,12 +247,12 @@ class Match:
         st = self.world.state()
         if self.state.mode is PlayMode.FINISHED:
             return st, None
-        on_field = ~np.array(self.state.penalised, dtype=bool)  # benched robots are not there
+        penalised = self.state.penalised  # benched robots are not on the field
+        on_field = ~np.array(penalised, dtype=bool) if any(penalised) else None  # None: all
         detections = self.camera.detect(st.robots, st.necks, st.ball, self._camera_rng, on_field)
         infos = {t: self._game_info(t) for t in ("home", "away")}
         odo, necks = self.world.odometry.tolist(), self.world.neck.tolist()
         now, period = self.state.time_s, self.config.period_s
-        penalised = self.state.penalised
         out = []
         for i, team in enumerate(self.teams):
             info = infos[team]._replace(penalised=True) if penalised[i] else infos[team]
